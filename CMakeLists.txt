@@ -1,0 +1,59 @@
+# rockfill: a bonded-clump DEM coupled to deal.II finite-element walls.
+cmake_minimum_required(VERSION 3.18)
+project(rockfill VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ROCKFILL_NATIVE "Optimise for the build machine (-march=native)" ON)
+option(ROCKFILL_TESTS "Build the Catch2 test suite" ON)
+
+# Warnings are part of the contract: -Wall -Wextra clean.
+add_compile_options(-Wall -Wextra)
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  add_compile_options(-O3)
+  if(ROCKFILL_NATIVE)
+    add_compile_options(-march=native)
+  endif()
+endif()
+
+# --- dependencies (all Debian packages) -----------------------------------
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+find_package(deal.II 9.4 REQUIRED HINTS /usr/share/cmake/deal.II)
+if(NOT DEAL_II_WITH_PETSC OR NOT DEAL_II_WITH_MPI)
+  message(FATAL_ERROR "rockfill needs deal.II built with PETSc and MPI")
+endif()
+
+# deal.II's own DEAL_II_SETUP_TARGET adds -g -O2 and deal.II's warning set;
+# we want our flags, so we take only its include paths, definitions and the
+# release library (the imported target carries PETSc, MPI, TBB, Trilinos).
+function(rockfill_use_dealii target)
+  target_include_directories(${target} SYSTEM PUBLIC ${DEAL_II_INCLUDE_DIRS})
+  target_compile_definitions(${target} PUBLIC ${DEAL_II_USER_DEFINITIONS}
+                                              ${DEAL_II_USER_DEFINITIONS_RELEASE})
+  target_link_libraries(${target} PUBLIC ${DEAL_II_TARGET_RELEASE})
+endfunction()
+
+execute_process(COMMAND git describe --always --dirty --tags
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE ROCKFILL_GIT
+  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT ROCKFILL_GIT)
+  set(ROCKFILL_GIT "unknown")
+endif()
+
+add_subdirectory(dem)
+add_subdirectory(fem)
+add_subdirectory(coupling)
+add_subdirectory(cases)
+
+if(ROCKFILL_TESTS)
+  enable_testing()
+  find_package(Catch2 2 REQUIRED)
+  include(Catch)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,15 @@
+# dem/: the discrete element core. No deal.II here: it builds fast and is
+# testable alone (Eigen, Boost and the standard library only).
+add_library(rockfill_dem STATIC
+  clump.cc
+  contact_forces.cc
+  integrator.cc
+  neighbor_list.cc
+  packing.cc
+  particles.cc
+  simulation.cc
+  time_step.cc
+  vtk_writer.cc
+)
+target_include_directories(rockfill_dem PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(rockfill_dem PUBLIC Eigen3::Eigen Boost::boost)

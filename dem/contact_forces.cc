@@ -1,0 +1,227 @@
+// Contact force loops of the 2D DEM (linear contact, physics.md §1).
+//
+// Geometry of a member-member contact: n = (x_j - x_i)/|x_j - x_i|,
+// overlap d = r_i + r_j - |x_j - x_i|, contact point in the middle of the
+// overlap, at the arms a_i = r_i - d/2 from x_i along n and a_j = r_j - d/2
+// from x_j along -n. The material velocities there are
+// v_i + w_i x (a_i n) = v_i + w_i a_i t and v_j - w_j a_j t, so the
+// relative velocity of j with respect to i has the components
+// vn = (v_j - v_i).n and vt = (v_j - v_i).t - (w_i a_i + w_j a_j).
+// The force on j is F = fn n + fs t, on i it is -F; their torques about
+// the member centres are (-a_j n) x F = -a_j fs and (a_i n) x (-F) = -a_i fs.
+#include "contact_forces.h"
+
+#include "geometry.h"
+
+#include <cmath>
+
+namespace rockfill::dem
+{
+  namespace
+  {
+    template <bool viscous, bool diagnostics>
+    void
+    member_pairs_2d(Particles<2>        &p,
+                    NeighborList<2>     &nl,
+                    const LinearContact &law,
+                    const double         dt,
+                    ContactTally        &tally)
+    {
+      using V            = Vec<2>;
+      const unsigned n   = p.n_members();
+      const V       *mx  = p.mx.data();
+      const V       *mv  = p.mv.data();
+      const double  *mw  = p.mw.data();
+      const double  *rad = p.radius.data();
+      const double  *bm  = p.body_mass.data();
+      V             *mf  = p.mforce.data();
+      double        *mt  = p.mtorque.data();
+      const unsigned *rb = nl.row_begin.data();
+      const unsigned *pj = nl.partner.data();
+      double         *sh = nl.shear.data();
+      const double kn = law.kn, ks = law.ks, mu = law.friction;
+      // c = 2 beta sqrt(m_c k): the mass-independent part, sqrt(m_c) later
+      const double cn0 = 2.0 * law.damping_n * std::sqrt(kn);
+      const double cs0 = 2.0 * law.damping_s * std::sqrt(ks);
+
+      unsigned long n_contacts = 0;
+      double        sum_force = 0.0, energy = 0.0;
+      for (unsigned i = 0; i < n; ++i)
+        {
+          const unsigned kb = rb[i], ke = rb[i + 1];
+          if (kb == ke)
+            continue;
+          const V      xi = mx[i];
+          const V      vi = mv[i];
+          const double wi = mw[i], ri = rad[i];
+          V            fi = V::Zero();
+          double       ti = 0.0;
+          for (unsigned k = kb; k < ke; ++k)
+            {
+              const unsigned j    = pj[k];
+              const V        d    = mx[j] - xi;
+              const double   rsum = ri + rad[j];
+              const double   d2   = d.squaredNorm();
+              if (d2 >= rsum * rsum)
+                {
+                  sh[k] = 0.0; // separated: the shear spring is released
+                  continue;
+                }
+              const double dist    = std::sqrt(d2);
+              const V      nrm     = d / dist;
+              const V      tan(-nrm.y(), nrm.x());
+              const double overlap = rsum - dist;
+              const double ai = ri - 0.5 * overlap, aj = rad[j] - 0.5 * overlap;
+              const V      dv = mv[j] - vi;
+              const double vn = dv.dot(nrm);
+              const double vt = dv.dot(tan) - (wi * ai + mw[j] * aj);
+              double       cn = 0.0, cs = 0.0;
+              if constexpr (viscous)
+                {
+                  const double mc = std::sqrt(bm[i] * bm[j] / (bm[i] + bm[j]));
+                  cn              = cn0 * mc;
+                  cs              = cs0 * mc;
+                }
+              const ContactForce2D f =
+                linear_contact_2d(overlap, vn, vt, dt, kn, ks, mu, cn, cs, sh[k]);
+              const V F = f.fn * nrm + f.fs * tan;
+              fi -= F;
+              ti -= ai * f.fs;
+              mf[j] += F;
+              mt[j] -= aj * f.fs;
+              ++n_contacts;
+              if constexpr (diagnostics)
+                {
+                  sum_force += F.norm();
+                  energy += linear_contact_energy(overlap, sh[k], kn, ks);
+                }
+            }
+          mf[i] += fi;
+          mt[i] += ti;
+        }
+      tally.n_contacts += n_contacts;
+      tally.sum_force += sum_force;
+      tally.elastic_energy += energy;
+    }
+
+    // Member-wall contacts: n from the closest wall point towards the member
+    // centre; the member is the second body, the wall the first, moving at
+    // the wall velocity. The contact point is in the middle of the overlap,
+    // at the arm a = r - d/2 from the member centre along -n.
+    template <bool diagnostics>
+    void
+    wall_pairs_2d(Particles<2>          &p,
+                  NeighborList<2>       &nl,
+                  std::vector<Wall<2>>  &walls,
+                  const double           dt,
+                  ContactTally          &tally)
+    {
+      using V = Vec<2>;
+      for (std::size_t w = 0; w < walls.size(); ++w)
+        {
+          Wall<2> &wall = walls[w];
+          auto    &wp   = nl.wall_pairs[w];
+          const double cn0 = 2.0 * wall.damping_n * std::sqrt(wall.kn);
+          const double cs0 = 2.0 * wall.damping_s * std::sqrt(wall.ks);
+          V            fw  = V::Zero();
+          double       kw  = 0.0;
+          unsigned     nw  = 0;
+          for (std::size_t k = 0; k < wp.member.size(); ++k)
+            {
+              const unsigned m = wp.member[k];
+              const V        c = closest_point_on_segment<2>(p.mx[m], wall.a, wall.b);
+              const V        d = p.mx[m] - c;
+              const double   d2 = d.squaredNorm();
+              const double   r  = p.radius[m];
+              if (d2 >= r * r || d2 == 0.0)
+                {
+                  wp.shear[k] = 0.0;
+                  continue;
+                }
+              const double dist    = std::sqrt(d2);
+              const V      nrm     = d / dist;
+              const V      tan(-nrm.y(), nrm.x());
+              const double overlap = r - dist;
+              const double a       = r - 0.5 * overlap;
+              const V      dv      = p.mv[m] - wall.velocity;
+              const double vn      = dv.dot(nrm);
+              const double vt      = dv.dot(tan) - p.mw[m] * a;
+              const double mc      = std::sqrt(p.body_mass[m]);
+              const ContactForce2D f =
+                linear_contact_2d(overlap, vn, vt, dt, wall.kn, wall.ks,
+                                  wall.friction, cn0 * mc, cs0 * mc,
+                                  wp.shear[k]);
+              const V F = f.fn * nrm + f.fs * tan;
+              p.mforce[m] += F;
+              p.mtorque[m] -= a * f.fs;
+              fw -= F;
+              kw += wall.kn;
+              ++nw;
+              if constexpr (diagnostics)
+                {
+                  tally.sum_force += F.norm();
+                  tally.elastic_energy +=
+                    linear_contact_energy(overlap, wp.shear[k], wall.kn, wall.ks);
+                }
+            }
+          wall.force += fw;
+          wall.stiffness += kw;
+          wall.n_contacts += nw;
+          tally.n_wall_contacts += nw;
+        }
+    }
+  } // namespace
+
+  template <>
+  ContactTally
+  compute_contact_forces<2>(Particles<2>         &p,
+                            NeighborList<2>      &nl,
+                            std::vector<Wall<2>> &walls,
+                            const LinearContact  &law,
+                            const double          dt,
+                            const bool            diagnostics)
+  {
+    ContactTally tally;
+    const bool   viscous = law.viscous();
+    if (diagnostics)
+      {
+        if (viscous)
+          member_pairs_2d<true, true>(p, nl, law, dt, tally);
+        else
+          member_pairs_2d<false, true>(p, nl, law, dt, tally);
+        wall_pairs_2d<true>(p, nl, walls, dt, tally);
+      }
+    else
+      {
+        if (viscous)
+          member_pairs_2d<true, false>(p, nl, law, dt, tally);
+        else
+          member_pairs_2d<false, false>(p, nl, law, dt, tally);
+        wall_pairs_2d<false>(p, nl, walls, dt, tally);
+      }
+    return tally;
+  }
+
+  template <>
+  std::vector<ContactRecord<2>>
+  current_contacts<2>(const Particles<2>    &p,
+                      const NeighborList<2> &nl,
+                      const LinearContact   &law)
+  {
+    std::vector<ContactRecord<2>> out;
+    for (unsigned i = 0; i < p.n_members(); ++i)
+      for (unsigned k = nl.row_begin[i]; k < nl.row_begin[i + 1]; ++k)
+        {
+          const unsigned j    = nl.partner[k];
+          const Vec<2>   d    = p.mx[j] - p.mx[i];
+          const double   dist = d.norm();
+          const double   ov   = p.radius[i] + p.radius[j] - dist;
+          if (ov <= 0.0 || dist == 0.0)
+            continue;
+          const Vec<2> n = d / dist;
+          out.push_back({i, j, p.mx[i] + (p.radius[i] - 0.5 * ov) * n, n,
+                         law.kn * ov, nl.shear[k]});
+        }
+    return out;
+  }
+} // namespace rockfill::dem

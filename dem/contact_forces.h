@@ -1,0 +1,57 @@
+// The contact force loops: member-member pairs and member-wall pairs of
+// the neighbour lists, through the linear contact kernel.
+#pragma once
+
+#include "contact_law.h"
+#include "neighbor_list.h"
+#include "particles.h"
+#include "wall.h"
+
+#include <vector>
+
+namespace rockfill::dem
+{
+  /// What one force evaluation counted (member-member and member-wall).
+  struct ContactTally
+  {
+    unsigned long n_contacts      = 0;   ///< touching member pairs
+    unsigned long n_wall_contacts = 0;   ///< touching member-wall pairs
+    double        sum_force       = 0.0; ///< sum of |F| over contacts, N
+    double        elastic_energy  = 0.0; ///< J (only with diagnostics)
+  };
+
+  /**
+   * @brief Accumulates the contact forces of step n on the members
+   * (mforce, mtorque) and on the walls (force, stiffness, n_contacts), and
+   * advances the shear histories by dt.
+   *
+   * The member loads must have been cleared. With `diagnostics` the tally
+   * also sums |F| and the stored elastic energy (a few percent slower).
+   */
+  template <int dim>
+  ContactTally
+  compute_contact_forces(Particles<dim>         &particles,
+                         NeighborList<dim>      &neighbors,
+                         std::vector<Wall<dim>> &walls,
+                         const LinearContact    &law,
+                         double                  dt,
+                         bool                    diagnostics);
+
+  /// One current member-member contact, for output (force chains).
+  template <int dim>
+  struct ContactRecord
+  {
+    unsigned i, j;       ///< members
+    Vec<dim> point;      ///< contact point, m
+    Vec<dim> normal;     ///< unit normal from i to j
+    double   fn;         ///< elastic normal force, N
+    double   fs;         ///< shear force (2D: along the tangent), N
+  };
+
+  /// The touching member pairs and their current forces (no update).
+  template <int dim>
+  std::vector<ContactRecord<dim>>
+  current_contacts(const Particles<dim>    &particles,
+                   const NeighborList<dim> &neighbors,
+                   const LinearContact     &law);
+} // namespace rockfill::dem

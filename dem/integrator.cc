@@ -1,0 +1,65 @@
+// Leapfrog integration with local damping (physics.md §1).
+#include "integrator.h"
+
+#include <cmath>
+
+namespace rockfill::dem
+{
+  namespace
+  {
+    // F_d = -alpha |F| sign(v): equivalently F (1 - alpha sign(F v))
+    // (physics.md §1, "equivalent code form"); sign(0) = 0.
+    inline double
+    damped(const double f, const double v, const double alpha)
+    {
+      const double fv = f * v;
+      return fv > 0.0 ? f * (1.0 - alpha) : (fv < 0.0 ? f * (1.0 + alpha) : f);
+    }
+  } // namespace
+
+  template <>
+  IntegrationTally
+  integrate_bodies<2>(Particles<2>  &p,
+                      const Vec<2>  &g,
+                      const double   alpha,
+                      const double   dt_prev,
+                      const double   dt,
+                      const bool     diagnostics)
+  {
+    IntegrationTally t;
+    const double     dt_mid = 0.5 * (dt_prev + dt);
+    const unsigned   nb     = p.n_bodies();
+    for (unsigned b = 0; b < nb; ++b)
+      {
+        const double m  = p.mass[b];
+        Vec<2>       F  = p.force[b] + m * g;
+        double       M  = p.torque[b];
+        const Vec<2> v0 = p.v[b];
+        const double w0 = p.w[b];
+        if (diagnostics)
+          t.sum_unbalanced += F.norm();
+        if (alpha > 0.0)
+          {
+            F.x() = damped(F.x(), v0.x(), alpha);
+            F.y() = damped(F.y(), v0.y(), alpha);
+            M     = damped(M, w0, alpha);
+          }
+        const Vec<2> v1 = v0 + (dt_mid * p.inv_mass[b]) * F;
+        const double w1 = w0 + dt_mid * p.inv_inertia[b] * M;
+        if (diagnostics)
+          {
+            // energies at step n: velocities as the mean of the half steps
+            const Vec<2> vn = 0.5 * (v0 + v1);
+            const double wn = 0.5 * (w0 + w1);
+            t.kinetic_energy +=
+              0.5 * m * vn.squaredNorm() + 0.5 * p.inertia[b] * wn * wn;
+            t.gravity_energy -= m * g.dot(p.x[b]);
+          }
+        p.v[b] = v1;
+        p.w[b] = w1;
+        p.x[b] += dt * v1;
+        p.q[b] += dt * w1;
+      }
+    return t;
+  }
+} // namespace rockfill::dem

@@ -1,0 +1,140 @@
+// Bodies and member disks: construction, member update, load reduction.
+#include "particles.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace rockfill::dem
+{
+  template <int dim>
+  unsigned
+  Particles<dim>::add_body(const std::vector<V>      &centres,
+                           const std::vector<double> &radii,
+                           const double               density,
+                           const OverlapTreatment     treatment)
+  {
+    if (!(density > 0.0))
+      throw std::invalid_argument("body density must be positive");
+    for (const double r : radii)
+      if (!(r > 0.0))
+        throw std::invalid_argument("member radius must be positive");
+    const MassProperties<dim> p =
+      clump_mass_properties<dim>(centres, radii, density, treatment);
+
+    const unsigned b = n_bodies();
+    x.push_back(p.centroid);
+    q.push_back(Orientation{});
+    v.push_back(V::Zero());
+    w.push_back(R::zero());
+    force.push_back(V::Zero());
+    torque.push_back(R::zero());
+    mass.push_back(p.mass);
+    inv_mass.push_back(1.0 / p.mass);
+    inertia.push_back(p.inertia);
+    inv_inertia.push_back(1.0 / p.inertia);
+    for (std::size_t i = 0; i < centres.size(); ++i)
+      {
+        mx.push_back(centres[i]);
+        mv.push_back(V::Zero());
+        mw.push_back(R::zero());
+        offset.push_back(centres[i] - p.centroid); // body frame = world at q=0
+        radius.push_back(radii[i]);
+        body.push_back(b);
+        body_mass.push_back(p.mass);
+        mforce.push_back(V::Zero());
+        mtorque.push_back(R::zero());
+      }
+    member_begin.push_back(n_members());
+    return b;
+  }
+
+  template <int dim>
+  unsigned
+  Particles<dim>::add_disk(const V &centre, const double r, const double rho)
+  {
+    return add_body({centre}, {r}, rho);
+  }
+
+  template <int dim>
+  void
+  Particles<dim>::update_members()
+  {
+    const unsigned nb = n_bodies();
+    for (unsigned b = 0; b < nb; ++b)
+      {
+        const unsigned first = member_begin[b], last = member_begin[b + 1];
+        if (last - first == 1 && offset[first].squaredNorm() == 0.0)
+          {
+            mx[first] = x[b];
+            mv[first] = v[b];
+            mw[first] = w[b];
+            continue;
+          }
+        for (unsigned m = first; m < last; ++m)
+          {
+            const V arm = R::rotate(q[b], offset[m]);
+            mx[m]       = x[b] + arm;
+            mv[m]       = v[b] + R::cross(w[b], arm); // v + w x r
+            mw[m]       = w[b];
+          }
+      }
+  }
+
+  template <int dim>
+  void
+  Particles<dim>::clear_member_loads()
+  {
+    std::fill(mforce.begin(), mforce.end(), V::Zero());
+    std::fill(mtorque.begin(), mtorque.end(), R::zero());
+  }
+
+  template <int dim>
+  void
+  Particles<dim>::reduce_member_loads()
+  {
+    // F = sum F_m;  M = sum (x_m - x_b) x F_m + sum M_m   (physics.md §3)
+    const unsigned nb = n_bodies();
+    for (unsigned b = 0; b < nb; ++b)
+      {
+        const unsigned first = member_begin[b], last = member_begin[b + 1];
+        if (last - first == 1)
+          {
+            force[b]  = mforce[first];
+            torque[b] = mtorque[first] +
+                        R::cross(mx[first] - x[b], mforce[first]);
+            continue;
+          }
+        V       f = V::Zero();
+        Angular t = R::zero();
+        for (unsigned m = first; m < last; ++m)
+          {
+            f += mforce[m];
+            t += mtorque[m] + R::cross(mx[m] - x[b], mforce[m]);
+          }
+        force[b]  = f;
+        torque[b] = t;
+      }
+  }
+
+  template <int dim>
+  double
+  Particles<dim>::max_radius() const
+  {
+    return radius.empty() ? 0.0 :
+                            *std::max_element(radius.begin(), radius.end());
+  }
+
+  template <int dim>
+  double
+  Particles<dim>::kinetic_energy(const std::vector<V>       &vel,
+                                 const std::vector<Angular> &spin) const
+  {
+    double e = 0.0;
+    for (unsigned b = 0; b < n_bodies(); ++b)
+      e += 0.5 * mass[b] * vel[b].squaredNorm() +
+           0.5 * inertia[b] * R::norm(spin[b]) * R::norm(spin[b]);
+    return e;
+  }
+
+  template class Particles<2>;
+} // namespace rockfill::dem

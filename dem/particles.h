@@ -1,0 +1,110 @@
+// Bodies (rigid clumps) and their member disks, stored as structs of
+// arrays for the hot loop.
+#pragma once
+
+#include "clump.h"
+#include "types.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace rockfill::dem
+{
+  /**
+   * @brief All rigid bodies of a DEM model and their member disks.
+   *
+   * A body is a rigid clump of one or more member disks; a loose disk is a
+   * one-member body. Members of a body are contiguous:
+   * members member_begin[b] .. member_begin[b+1]-1 belong to body b.
+   *
+   * Body state is the leapfrog state: positions x and orientation q at
+   * step n, velocities v and w at step n-1/2 (physics.md §1). Member
+   * positions and velocities are derived from the body state by
+   * update_members(); contact forces are accumulated on members and
+   * reduced to body force and torque by reduce_member_loads().
+   */
+  template <int dim>
+  class Particles
+  {
+  public:
+    using V           = Vec<dim>;
+    using R           = Rotation<dim>;
+    using Angular     = typename R::Angular;
+    using Orientation = typename R::Orientation;
+
+    /**
+     * Adds a rigid body made of the given member disks (world positions)
+     * and returns its index. Mass, centroid and inertia follow
+     * clump_mass_properties(); the body starts at rest.
+     */
+    unsigned
+    add_body(const std::vector<V>      &member_centres,
+             const std::vector<double> &member_radii,
+             double                     density,
+             OverlapTreatment treatment = OverlapTreatment::plain_sum);
+
+    /// Adds a loose disk (a one-member body).
+    unsigned
+    add_disk(const V &centre, double radius, double density);
+
+    unsigned
+    n_bodies() const
+    {
+      return static_cast<unsigned>(x.size());
+    }
+    unsigned
+    n_members() const
+    {
+      return static_cast<unsigned>(radius.size());
+    }
+    unsigned
+    n_members_of(const unsigned b) const
+    {
+      return member_begin[b + 1] - member_begin[b];
+    }
+
+    /// Member positions, velocities and spins from the body state.
+    void
+    update_members();
+
+    /// Zeroes the member loads (start of a force evaluation).
+    void
+    clear_member_loads();
+
+    /// Body force and torque (about the body centroid) from member loads.
+    void
+    reduce_member_loads();
+
+    /// Largest member radius (m), 0 without members.
+    double
+    max_radius() const;
+
+    /// Total translational + rotational kinetic energy (J) for the given
+    /// body velocities (one velocity and one spin per body).
+    double
+    kinetic_energy(const std::vector<V>       &vel,
+                   const std::vector<Angular> &spin) const;
+
+    // ---- body data (one entry per body) --------------------------------
+    std::vector<V>           x;      ///< centroid, m (step n)
+    std::vector<Orientation> q;      ///< orientation (step n)
+    std::vector<V>           v;      ///< velocity, m/s (step n-1/2)
+    std::vector<Angular>     w;      ///< spin, rad/s (step n-1/2)
+    std::vector<V>           force;  ///< contact force, N (step n)
+    std::vector<Angular>     torque; ///< contact torque, N m (step n)
+    std::vector<double>      mass, inv_mass;       ///< kg, 1/kg
+    std::vector<double>      inertia, inv_inertia; ///< kg m^2 (polar)
+    std::vector<unsigned>    member_begin{0};      ///< n_bodies + 1 entries
+
+    // ---- member data (one entry per member) ----------------------------
+    std::vector<V>        mx;        ///< position, m
+    std::vector<V>        mv;        ///< velocity of the member centre, m/s
+    std::vector<Angular>  mw;        ///< spin (that of its body), rad/s
+    std::vector<V>        offset;    ///< position in the body frame, m
+    std::vector<double>   radius;    ///< m
+    std::vector<unsigned> body;      ///< owning body
+    std::vector<double>   body_mass; ///< mass of the owning body (damping)
+    std::vector<V>        mforce;    ///< contact force on the member, N
+    std::vector<Angular>  mtorque;   ///< torque about the member centre
+  };
+} // namespace rockfill::dem

@@ -1,0 +1,162 @@
+// The DEM time loop.
+#include "simulation.h"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace rockfill::dem
+{
+  namespace
+  {
+    using Clock = std::chrono::steady_clock;
+    inline double
+    seconds_since(const Clock::time_point t0)
+    {
+      return std::chrono::duration<double>(Clock::now() - t0).count();
+    }
+  } // namespace
+
+  template <int dim>
+  void
+  Simulation<dim>::initialise()
+  {
+    if (particles.n_bodies() == 0)
+      throw SimulationError("the model has no bodies");
+    if (settings.skin <= 0.0)
+      {
+        // default skin: 10 % of the mean member diameter
+        double sum = 0.0;
+        for (const double r : particles.radius)
+          sum += r;
+        settings.skin = 0.2 * sum / particles.n_members();
+      }
+    neighbors_.set_skin(settings.skin);
+    particles.update_members();
+    initialised_ = true;
+    rebuild();
+    dt_prev_ = dt_;
+  }
+
+  template <int dim>
+  void
+  Simulation<dim>::properties_changed()
+  {
+    reset_time_step_ = true;
+    if (initialised_)
+      update_time_step();
+  }
+
+  template <int dim>
+  void
+  Simulation<dim>::update_time_step()
+  {
+    critical_ = critical_time_step(particles, neighbors_, walls, contact);
+    if (settings.time_step > 0.0)
+      {
+        if (settings.time_step > critical_.dt)
+          {
+            std::ostringstream msg;
+            msg << "time step " << settings.time_step
+                << " s is above the critical time step " << critical_.dt
+                << " s (set by the " << (critical_.rotational ? "rotation" : "translation")
+                << " of body " << critical_.body
+                << "); use a time step below it, or 0 for the automatic step";
+            throw SimulationError(msg.str());
+          }
+        dt_ = settings.time_step;
+      }
+    else
+      {
+        if (!(settings.safety_factor > 0.0 && settings.safety_factor <= 1.0))
+          throw SimulationError("time-step safety factor must be in (0, 1]");
+        // The automatic step only ratchets down between property changes:
+        // a step that changes at every rebuild breaks the time symmetry of
+        // the leapfrog and makes the energy drift (measured: +30 % over
+        // 1e5 steps in a disk gas), so it follows the critical step
+        // downwards at once and upwards only through properties_changed().
+        const double dt = settings.safety_factor * critical_.dt;
+        dt_             = (reset_time_step_ || dt < dt_) ? dt : dt_;
+        reset_time_step_ = false;
+      }
+  }
+
+  template <int dim>
+  void
+  Simulation<dim>::rebuild()
+  {
+    neighbors_.build(particles, walls);
+    update_time_step();
+  }
+
+  template <int dim>
+  void
+  Simulation<dim>::step()
+  {
+    if (!initialised_)
+      initialise();
+    const bool diag = want_diagnostics_;
+
+    auto t0 = Clock::now();
+    if (neighbors_.needs_rebuild(particles, walls))
+      rebuild();
+    profile_.seconds[StepProfile::neighbor_search] += seconds_since(t0);
+
+    t0 = Clock::now();
+    particles.clear_member_loads();
+    for (auto &w : walls)
+      w.clear_loads();
+    last_tally_ =
+      compute_contact_forces(particles, neighbors_, walls, contact, dt_, diag);
+    profile_.seconds[StepProfile::contact_forces] += seconds_since(t0);
+
+    t0 = Clock::now();
+    for (auto &h : post_force_hooks)
+      h(*this);
+    profile_.seconds[StepProfile::walls_and_hooks] += seconds_since(t0);
+
+    t0 = Clock::now();
+    particles.reduce_member_loads();
+    const IntegrationTally it =
+      integrate_bodies(particles, settings.gravity, settings.local_damping,
+                       dt_prev_, dt_, diag);
+    particles.update_members();
+    profile_.seconds[StepProfile::integration] += seconds_since(t0);
+
+    t0 = Clock::now();
+    for (auto &w : walls)
+      {
+        w.update_servo(dt_);
+        w.advance(dt_);
+      }
+    if (diag)
+      {
+        diagnostics_.time           = time_;
+        diagnostics_.step           = n_steps_;
+        diagnostics_.kinetic_energy = it.kinetic_energy;
+        diagnostics_.elastic_energy = last_tally_.elastic_energy;
+        diagnostics_.gravity_energy = it.gravity_energy;
+        const unsigned long nc =
+          last_tally_.n_contacts + last_tally_.n_wall_contacts;
+        diagnostics_.n_contacts      = last_tally_.n_contacts;
+        diagnostics_.n_wall_contacts = last_tally_.n_wall_contacts;
+        const double mean_unbalanced =
+          it.sum_unbalanced / particles.n_bodies();
+        diagnostics_.unbalanced_ratio =
+          nc > 0 ? mean_unbalanced / (last_tally_.sum_force / nc) :
+                   (mean_unbalanced > 0.0 ?
+                      std::numeric_limits<double>::infinity() :
+                      0.0);
+        want_diagnostics_ = false;
+      }
+    dt_prev_ = dt_;
+    time_ += dt_;
+    ++n_steps_;
+    for (auto &h : end_of_step_hooks)
+      h(*this);
+    profile_.seconds[StepProfile::walls_and_hooks] += seconds_since(t0);
+  }
+
+  template class Simulation<2>;
+} // namespace rockfill::dem

@@ -1,0 +1,202 @@
+// The DEM time loop: neighbour search when due, contact forces, wall
+// loads, integration, wall motion, hooks.
+#pragma once
+
+#include "contact_forces.h"
+#include "contact_law.h"
+#include "integrator.h"
+#include "neighbor_list.h"
+#include "particles.h"
+#include "time_step.h"
+#include "wall.h"
+
+#include <array>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace rockfill::dem
+{
+  /// A run that cannot go on: the message names the cause and the remedy.
+  class SimulationError : public std::runtime_error
+  {
+  public:
+    using std::runtime_error::runtime_error;
+  };
+
+  /// Time-loop settings of a DEM model.
+  template <int dim>
+  struct SimulationSettings
+  {
+    Vec<dim> gravity = Vec<dim>::Zero(); ///< m/s^2
+    double   local_damping = 0.0;        ///< Cundall's alpha, 0..1
+    double   skin          = 0.0;        ///< Verlet skin, m (0: auto)
+    /// fixed step (s); 0 = automatic: safety_factor x critical step
+    double   time_step     = 0.0;
+    double   safety_factor = 0.8;
+  };
+
+  /// Whole-model quantities of the last step that computed diagnostics.
+  struct Diagnostics
+  {
+    double        time            = 0.0; ///< s (step n)
+    unsigned long step            = 0;
+    double        kinetic_energy  = 0.0; ///< J
+    double        elastic_energy  = 0.0; ///< J, contacts
+    double        gravity_energy  = 0.0; ///< J, -sum m g.x
+    /// mean |F + m g| over bodies / mean |F| over contacts (PFC ratio)
+    double        unbalanced_ratio = 0.0;
+    unsigned long n_contacts      = 0; ///< touching member pairs
+    unsigned long n_wall_contacts = 0;
+
+    double
+    total_energy() const
+    {
+      return kinetic_energy + elastic_energy + gravity_energy;
+    }
+  };
+
+  /// Wall-clock seconds spent in each phase of the step.
+  struct StepProfile
+  {
+    enum Phase
+    {
+      neighbor_search,
+      contact_forces,
+      integration,
+      walls_and_hooks,
+      n_phases
+    };
+    std::array<double, n_phases> seconds{};
+    static const char *
+    name(const unsigned p)
+    {
+      static const char *names[] = {"neighbor_search",
+                                    "contact_forces",
+                                    "integration",
+                                    "walls_and_hooks"};
+      return names[p];
+    }
+  };
+
+  /**
+   * @brief A DEM model and its explicit time loop.
+   *
+   * Fill `particles`, `walls`, `contact` and `settings`, call initialise(),
+   * then step(). One step n -> n+1:
+   *   1. rebuild the neighbour lists if some member or wall moved more than
+   *      half the skin (and recompute the critical step);
+   *   2. contact forces of step n on members and walls;
+   *   3. post-force hooks (coupling, observers that need the loads);
+   *   4. member loads -> body force and torque; leapfrog with damping;
+   *   5. servo update and motion of the walls; members from their bodies;
+   *   6. end-of-step hooks.
+   */
+  template <int dim>
+  class Simulation
+  {
+  public:
+    using Hook = std::function<void(Simulation &)>;
+
+    Particles<dim>          particles;
+    std::vector<Wall<dim>>  walls;
+    LinearContact           contact; ///< member-member contact law
+    SimulationSettings<dim> settings;
+    std::vector<Hook>       post_force_hooks, end_of_step_hooks;
+
+    /**
+     * Builds the lists and fixes the time step. Throws SimulationError if
+     * a fixed time step is above the critical one (the message gives it).
+     */
+    void
+    initialise();
+
+    /// One step; throws SimulationError when the run cannot go on.
+    void
+    step();
+
+    /// Ask the next step to compute diagnostics().
+    void
+    request_diagnostics()
+    {
+      want_diagnostics_ = true;
+    }
+
+    /// Diagnostics of the last step that computed them.
+    const Diagnostics &
+    diagnostics() const
+    {
+      return diagnostics_;
+    }
+
+    /// Call after changing contact or wall stiffness, damping or masses:
+    /// the automatic time step is recomputed from scratch (it otherwise
+    /// only decreases, see update_time_step()).
+    void
+    properties_changed();
+
+    double
+    time() const
+    {
+      return time_;
+    }
+    unsigned long
+    n_steps() const
+    {
+      return n_steps_;
+    }
+    double
+    time_step() const
+    {
+      return dt_;
+    }
+    const CriticalStep &
+    critical_step() const
+    {
+      return critical_;
+    }
+    const NeighborList<dim> &
+    neighbors() const
+    {
+      return neighbors_;
+    }
+    const StepProfile &
+    profile() const
+    {
+      return profile_;
+    }
+    /// Touching member pairs after the last force evaluation.
+    unsigned long
+    n_contacts() const
+    {
+      return last_tally_.n_contacts;
+    }
+
+    /// Current member-member contacts with forces (output).
+    std::vector<ContactRecord<dim>>
+    contacts() const
+    {
+      return current_contacts(particles, neighbors_, contact);
+    }
+
+  private:
+    void
+    rebuild();
+    void
+    update_time_step();
+
+    NeighborList<dim> neighbors_;
+    CriticalStep      critical_;
+    Diagnostics       diagnostics_;
+    ContactTally      last_tally_;
+    StepProfile       profile_;
+    double            time_     = 0.0;
+    double            dt_       = 0.0;
+    double            dt_prev_  = 0.0;
+    unsigned long     n_steps_  = 0;
+    bool              want_diagnostics_ = false;
+    bool              initialised_      = false;
+    bool              reset_time_step_  = true;
+  };
+} // namespace rockfill::dem

@@ -1,0 +1,43 @@
+// The critical time step of the explicit scheme, from body masses and
+// inertias and the stiffness of the contacts each body can have.
+#pragma once
+
+#include "contact_law.h"
+#include "neighbor_list.h"
+#include "particles.h"
+#include "wall.h"
+
+#include <vector>
+
+namespace rockfill::dem
+{
+  /// The critical step and the body that sets it.
+  struct CriticalStep
+  {
+    double   dt   = 0.0; ///< s
+    unsigned body = 0;   ///< the limiting body
+    bool     rotational = false; ///< set by the spin, not the translation
+  };
+
+  /**
+   * @brief Critical time step of the leapfrog scheme (physics.md §1).
+   *
+   * For every body, dt_i = min(sqrt(m_i/K_i), sqrt(I_i/K_rot,i)) (PFC's
+   * rule), with K_i the summed translational stiffness max(kn, ks) of all
+   * its candidate contacts in the neighbour lists (member pairs and walls)
+   * and K_rot,i the summed ks l^2, l = |member offset| + member radius the
+   * largest lever arm of a member's contact. Every pair within the skin is
+   * counted, touching or not, so the bound holds until the next rebuild;
+   * a body with no candidate counts one contact of the stiffest law, so
+   * that the step stays finite. The result is min_i dt_i times the viscous
+   * correction sqrt(1 + beta^2) - beta of the central-difference scheme
+   * for a damped oscillator (Belytschko, Liu & Moran 2000, §6.4), beta the
+   * largest damping ratio.
+   */
+  template <int dim>
+  CriticalStep
+  critical_time_step(const Particles<dim>         &particles,
+                     const NeighborList<dim>      &neighbors,
+                     const std::vector<Wall<dim>> &walls,
+                     const LinearContact          &law);
+} // namespace rockfill::dem

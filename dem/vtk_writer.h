@@ -1,0 +1,38 @@
+// ParaView output of the DEM state: members, contact forces and walls as
+// VTK XML unstructured grids (.vtu), and .pvd time series.
+#pragma once
+
+#include "contact_forces.h"
+#include "particles.h"
+#include "wall.h"
+
+#include <ostream>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace rockfill::dem
+{
+  /// Members as points (VTK_VERTEX) with radius_m, velocity_m_per_s,
+  /// spin_rad_per_s and body_id; in ParaView, a Glyph filter with
+  /// "Scale by radius_m" draws the disks.
+  void
+  write_members_vtu(std::ostream &out, const Particles<2> &particles);
+
+  /// Contacts as lines between the two member centres with the normal and
+  /// shear force (N) as cell data: a force-chain picture with line width
+  /// or colour by normal_force_N.
+  void
+  write_contacts_vtu(std::ostream                        &out,
+                     const Particles<2>                  &particles,
+                     const std::vector<ContactRecord<2>> &contacts);
+
+  /// Walls as line segments with their normal force (N) and stress (Pa).
+  void
+  write_walls_vtu(std::ostream &out, const std::vector<Wall<2>> &walls);
+
+  /// A .pvd collection: (time in s, file name relative to the .pvd).
+  void
+  write_pvd(std::ostream                                      &out,
+            const std::vector<std::pair<double, std::string>> &entries);
+} // namespace rockfill::dem

@@ -1,0 +1,122 @@
+// Rigid walls as line segments: geometry, prescribed or servo-controlled
+// motion, and the loads the members put on them.
+#pragma once
+
+#include "types.h"
+
+#include <algorithm>
+#include <string>
+
+namespace rockfill::dem
+{
+  /// How a wall moves.
+  enum class WallMotion
+  {
+    velocity, ///< prescribed translation velocity
+    servo     ///< normal speed from a force-error servo (see Wall<2>)
+  };
+
+  template <int dim>
+  struct Wall;
+
+  /**
+   * @brief A rigid wall segment in 2D, from a to b.
+   *
+   * Its active side is on the left of a->b: the unit normal
+   * n = (-(b-a)_y, (b-a)_x)/|b-a| points into the domain. Members touch the
+   * segment at its closest point, so the ends act as rounded corners.
+   *
+   * Servo (PFC 5 `wall servo`, physics.md §4): the normal speed is
+   * v_n = G (F_target - F_n), G = alpha/(K_c dt), with F_n the normal force
+   * the members put on the wall (compressive positive), K_c the summed
+   * normal stiffness of its contacts and alpha the gain factor; |v_n| is
+   * capped at max_speed, and without contacts the wall advances at
+   * max_speed. The target force is target_stress * length * thickness_2d.
+   */
+  template <>
+  struct Wall<2>
+  {
+    std::string name;
+    Vec<2>      a = Vec<2>::Zero(), b = Vec<2>::Zero(); ///< end points, m
+    Vec<2>      velocity = Vec<2>::Zero();              ///< m/s
+
+    // contact law of member-wall contacts
+    double kn        = 0.0; ///< N/m
+    double ks        = 0.0; ///< N/m
+    double friction  = 0.0; ///< Coulomb coefficient
+    double damping_n = 0.0; ///< viscous damping ratio, normal
+    double damping_s = 0.0; ///< viscous damping ratio, shear
+
+    // motion
+    WallMotion motion        = WallMotion::velocity;
+    double     target_stress = 0.0;  ///< servo: target normal stress, Pa
+    double     gain_factor   = 0.5;  ///< servo: alpha
+    double     max_speed     = 0.01; ///< servo: speed cap, m/s
+
+    // loads of the current step (written by the force loop)
+    Vec<2>   force     = Vec<2>::Zero(); ///< force of members on the wall, N
+    double   stiffness = 0.0;            ///< summed contact kn, N/m
+    unsigned n_contacts = 0;
+
+    Vec<2> displacement = Vec<2>::Zero(); ///< since the start, m
+
+    double
+    length() const
+    {
+      return (b - a).norm();
+    }
+
+    /// unit normal into the active side
+    Vec<2>
+    normal() const
+    {
+      const Vec<2> d = (b - a) / length();
+      return Vec<2>(-d.y(), d.x());
+    }
+
+    /// compressive normal force of the members on the wall, N
+    double
+    normal_force() const
+    {
+      return -force.dot(normal());
+    }
+
+    /// normal stress on the wall, Pa (force per length per thickness)
+    double
+    stress() const
+    {
+      return normal_force() / (length() * thickness_2d);
+    }
+
+    /// Sets the servo velocity for this step (no-op for velocity walls).
+    void
+    update_servo(const double dt)
+    {
+      if (motion != WallMotion::servo)
+        return;
+      const double target = target_stress * length() * thickness_2d;
+      const double error  = target - normal_force();
+      double       vn     = (stiffness > 0.0) ?
+                              gain_factor * error / (stiffness * dt) :
+                              (error > 0.0 ? max_speed : -max_speed);
+      vn       = std::clamp(vn, -max_speed, max_speed);
+      velocity = vn * normal();
+    }
+
+    void
+    advance(const double dt)
+    {
+      a += velocity * dt;
+      b += velocity * dt;
+      displacement += velocity * dt;
+    }
+
+    void
+    clear_loads()
+    {
+      force.setZero();
+      stiffness  = 0.0;
+      n_contacts = 0;
+    }
+  };
+} // namespace rockfill::dem
