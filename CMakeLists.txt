@@ -29,9 +29,11 @@ if(NOT DEAL_II_WITH_PETSC OR NOT DEAL_II_WITH_MPI)
   message(FATAL_ERROR "rockfill needs deal.II built with PETSc and MPI")
 endif()
 
+# The imported deal.II targets (they carry PETSc, MPI, TBB, Trilinos).
+include(${DEAL_II_TARGET_CONFIG})
 # deal.II's own DEAL_II_SETUP_TARGET adds -g -O2 and deal.II's warning set;
 # we want our flags, so we take only its include paths, definitions and the
-# release library (the imported target carries PETSc, MPI, TBB, Trilinos).
+# release library.
 function(rockfill_use_dealii target)
   target_include_directories(${target} SYSTEM PUBLIC ${DEAL_II_INCLUDE_DIRS})
   target_compile_definitions(${target} PUBLIC ${DEAL_II_USER_DEFINITIONS}
