@@ -1,1 +1,22 @@
-# cases/: filled below
+# cases/: scene files, case drivers, analysis and the rockfill executable.
+add_library(rockfill_cases STATIC
+  box_scene.cc
+  cli.cc
+  dem_parameters.cc
+  json.cc
+  output_folder.cc
+  plot.cc
+  progress.cc
+  scene.cc
+  scene_file.cc
+)
+target_include_directories(rockfill_cases PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(rockfill_cases PUBLIC rockfill_dem)
+rockfill_use_dealii(rockfill_cases)
+target_compile_definitions(rockfill_cases PRIVATE
+  ROCKFILL_VERSION="${PROJECT_VERSION}" ROCKFILL_GIT="${ROCKFILL_GIT}")
+
+add_executable(rockfill main.cc)
+target_link_libraries(rockfill PRIVATE rockfill_cases)
+# the executable lives at build/rockfill
+set_target_properties(rockfill PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

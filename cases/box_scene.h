@@ -1,0 +1,74 @@
+// Scene type `box`: loose disks settle under gravity in a box of rigid
+// walls and are compressed by the top wall (servo or constant velocity).
+#pragma once
+
+#include "dem_parameters.h"
+#include "scene.h"
+
+#include <dem/simulation.h>
+
+namespace rockfill::cases
+{
+  /**
+   * @brief The `box` scene: the foundation's default scene and the dense
+   * benchmark. Stages: settle (gravity, until the unbalanced-force ratio
+   * is below tolerance or a limit), then compression by the top wall:
+   * servo to a target stress (until stress and equilibrium tolerances
+   * hold, or a limit) or constant velocity (for a fixed duration/steps).
+   */
+  class BoxScene : public Scene
+  {
+  public:
+    void
+    declare_parameters(dealii::ParameterHandler &prm) const override;
+    void
+    parse_parameters(dealii::ParameterHandler &prm) override;
+    void
+    prepare(const SceneInfo &info) override;
+    void
+    run(RunContext &context) override;
+
+    struct Parameters
+    {
+      ContactParameters     contact;
+      IntegrationParameters integration;
+      // box
+      double width = 0.1, height = 0.2;
+      ContactParameters wall;
+      // packing
+      std::string   source = "random", file;
+      unsigned      n_disks = 300;
+      double        r_min = 0.002, r_max = 0.004, density = 2650.0;
+      double        fill_height = 0.0;
+      // settle
+      double        settle_duration = 1.0;
+      unsigned long settle_steps    = 0;
+      double        settle_ratio    = 1e-3;
+      bool          lower_top_wall  = true;
+      // compression
+      std::string   mode = "servo";
+      double        target_stress = 1e5, stress_tolerance = 0.01;
+      double        compression_ratio = 1e-3;
+      double        gain = 0.5, max_speed = 0.05, velocity = 0.01;
+      double        compression_duration = 1.0;
+      unsigned long compression_steps    = 0;
+      // recording
+      unsigned      rows_per_stage = 200;
+    };
+
+  private:
+    /// one row of the history: the state after the current step
+    std::vector<double>
+    history_row(unsigned stage) const;
+    double
+    void_ratio() const;
+    /// normal stress of a side wall over the specimen height, Pa
+    double
+    lateral_stress(unsigned wall) const;
+
+    Parameters         p_;
+    SceneInfo          info_;
+    dem::Simulation<2> sim_;
+    double             solid_area_ = 0.0;
+  };
+} // namespace rockfill::cases

@@ -1,0 +1,297 @@
+// The rockfill command line.
+#include "cli.h"
+
+#include "input_error.h"
+#include "json.h"
+#include "scene.h"
+#include "scene_file.h"
+
+#include <dem/simulation.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#ifndef ROCKFILL_VERSION
+#  define ROCKFILL_VERSION "unknown"
+#endif
+#ifndef ROCKFILL_GIT
+#  define ROCKFILL_GIT "unknown"
+#endif
+
+namespace rockfill::cases
+{
+  namespace
+  {
+    const char *usage_text =
+      "Usage:\n"
+      "  rockfill run SCENE.prm [--output DIR] [--set \"sub/param=value\"]...\n"
+      "      Runs a scene; results go to DIR (default: output/directory, or\n"
+      "      results/<scene name>): summary.json, CSV curves, PVD/VTU, PNG.\n"
+      "  rockfill print-parameters [SCENE.prm] [--set ...]\n"
+      "      Prints every parameter of the scene's type with its value,\n"
+      "      default, allowed values and documentation.\n"
+      "  rockfill --help | --version\n"
+      "Options:\n"
+      "  --output DIR     output folder of the run\n"
+      "  --set P=V        overrides parameter P (path sub/sub/name) with V;\n"
+      "                   may be repeated; applied after the scene file\n"
+      "  --quiet          no progress line\n"
+      "Exit status: 0 ok, 1 run failed (see summary.json), 2 bad input.\n";
+
+    std::string
+    version_text()
+    {
+      return std::string("rockfill ") + ROCKFILL_VERSION + " (git " +
+             ROCKFILL_GIT + ")";
+    }
+
+    struct Options
+    {
+      std::string              command;
+      std::string              scene;
+      std::string              output;
+      std::vector<std::string> sets;
+      bool                     quiet = false;
+    };
+
+    Options
+    parse_options(int argc, char **argv)
+    {
+      Options o;
+      if (argc < 2)
+        throw InputError("no command given; try 'rockfill --help'");
+      o.command = argv[1];
+      if (o.command == "--help" || o.command == "-h" || o.command == "--version")
+        return o;
+      if (o.command != "run" && o.command != "print-parameters")
+        throw InputError("unknown command '" + o.command +
+                         "'; allowed: run, print-parameters, --help, --version");
+      for (int k = 2; k < argc; ++k)
+        {
+          const std::string a = argv[k];
+          auto value = [&](const std::string &opt) -> std::string {
+            if (k + 1 >= argc)
+              throw InputError("option " + opt + " needs a value");
+            return argv[++k];
+          };
+          if (a == "--output" && o.command == "run")
+            o.output = value(a);
+          else if (a.rfind("--output=", 0) == 0 && o.command == "run")
+            o.output = a.substr(9);
+          else if (a == "--set")
+            o.sets.push_back(value(a));
+          else if (a.rfind("--set=", 0) == 0)
+            o.sets.push_back(a.substr(6));
+          else if (a == "--quiet" && o.command == "run")
+            o.quiet = true;
+          else if (a == "--help" || a == "-h")
+            {
+              o.command = "--help";
+              return o;
+            }
+          else if (!a.empty() && a[0] == '-')
+            throw InputError("unknown option '" + a + "' for '" + o.command +
+                             "'; try 'rockfill --help'");
+          else if (o.scene.empty())
+            o.scene = a;
+          else
+            throw InputError("unexpected argument '" + a +
+                             "' (one scene file only)");
+        }
+      if (o.command == "run" && o.scene.empty())
+        throw InputError("'rockfill run' needs a scene file: rockfill run "
+                         "SCENE.prm");
+      return o;
+    }
+
+    /// The parameters of the scene: read, declared for its type, applied.
+    struct LoadedScene
+    {
+      std::unique_ptr<Scene>   scene;
+      dealii::ParameterHandler prm;
+      std::string              type;
+    };
+
+    void
+    load_scene(const Options &o, LoadedScene &s)
+    {
+      std::vector<Assignment> a;
+      if (!o.scene.empty())
+        {
+          if (!std::filesystem::is_regular_file(o.scene))
+            throw InputError("scene file '" + o.scene + "' does not exist " +
+                             "or is not a file");
+          a = read_scene_file(o.scene);
+        }
+      for (const auto &text : o.sets)
+        a.push_back(parse_override(text));
+      s.type  = assigned_value(a, "scene/type", scene_types().front());
+      s.scene = create_scene(s.type);
+      declare_common_parameters(s.prm);
+      s.scene->declare_parameters(s.prm);
+      apply_assignments(s.prm, a);
+    }
+
+    int
+    print_parameters(const Options &o)
+    {
+      LoadedScene s;
+      load_scene(o, s);
+      std::cout << "# rockfill " << ROCKFILL_VERSION << ": parameters of scene "
+                << "type '" << s.type << "'"
+                << (o.scene.empty() ? "" : " as set by " + o.scene) << "\n"
+                << "# Each entry: documentation, then 'set NAME = VALUE' "
+                   "with its default and allowed values.\n";
+      s.prm.print_parameters(std::cout, dealii::ParameterHandler::PRM);
+      return 0;
+    }
+
+    int
+    run(const Options &o, int argc, char **argv)
+    {
+      using Clock   = std::chrono::steady_clock;
+      const auto t0 = Clock::now();
+      LoadedScene s;
+      load_scene(o, s);
+
+      SceneInfo info;
+      info.file      = o.scene;
+      info.directory = std::filesystem::path(o.scene).parent_path().string();
+      s.prm.enter_subsection("scene");
+      info.name = s.prm.get("name");
+      info.seed = s.prm.get_integer("seed");
+      s.prm.leave_subsection();
+      if (info.name.empty())
+        info.name = std::filesystem::path(o.scene).stem().string();
+      s.prm.enter_subsection("output");
+      std::string out_dir = s.prm.get("directory");
+      info.plots          = s.prm.get_bool("plots");
+      info.progress       = s.prm.get_bool("progress") && !o.quiet;
+      s.prm.leave_subsection();
+      if (!o.output.empty())
+        out_dir = o.output;
+      if (out_dir.empty())
+        out_dir = (std::filesystem::path("results") / info.name).string();
+
+      s.scene->parse_parameters(s.prm);
+      s.scene->prepare(info);
+      const double prepare_s =
+        std::chrono::duration<double>(Clock::now() - t0).count();
+
+      // --- from here on, things are written ----------------------------
+      std::unique_ptr<OutputFolder> folder_ptr;
+      try
+        {
+          folder_ptr = std::make_unique<OutputFolder>(out_dir);
+        }
+      catch (const std::exception &e)
+        {
+          throw InputError(std::string("--output/output directory: ") + e.what());
+        }
+      OutputFolder &folder = *folder_ptr;
+      Json         summary = Json::object();
+      summary.set("program", "rockfill");
+      summary.set("version", version_text());
+      summary.set("status", "running");
+      Json &scene = summary["scene"];
+      scene.set("file", o.scene);
+      scene.set("name", info.name);
+      scene.set("type", s.type);
+      scene.set("seed", info.seed);
+      std::string cmdline;
+      for (int k = 0; k < argc; ++k)
+        cmdline += (k ? " " : "") + std::string(argv[k]);
+      summary.set("command", cmdline);
+      summary.set("parameters", Json::raw(parameters_as_json(s.prm)));
+      summary["warnings"] = Json::array();
+      auto write_summary = [&]() {
+        folder.write("summary.json", [&](std::ostream &out) {
+          summary.write(out);
+          out << "\n";
+        });
+      };
+      write_summary();
+
+      int         status = 0;
+      std::string reason;
+      RunContext  ctx{folder, summary, info};
+      try
+        {
+          s.scene->run(ctx);
+          summary.set("status", "ok");
+        }
+      catch (const dem::SimulationError &e)
+        {
+          reason = e.what();
+          summary.set("status", "failed");
+          summary.set("reason", reason);
+          status = 1;
+        }
+      catch (const std::exception &e)
+        {
+          reason = std::string("error: ") + e.what();
+          summary.set("status", "failed");
+          summary.set("reason", reason);
+          status = 1;
+        }
+      Json &t = summary["timings_s"];
+      t.set("prepare", prepare_s);
+      t.set("total", std::chrono::duration<double>(Clock::now() - t0).count());
+      write_summary();
+
+      std::cout << "rockfill: run " << (status == 0 ? "ok" : "FAILED")
+                << "; results in " << folder.path() << "/\n";
+      if (status != 0)
+        std::cout << "rockfill: reason: " << reason << "\n";
+      std::string plots, files;
+      for (const auto &f : folder.written())
+        {
+          if (f.size() > 4 && f.substr(f.size() - 4) == ".png")
+            plots += " " + f;
+          else if (f.find("_0") == std::string::npos &&
+                   f.substr(f.size() - 3) != ".gp")
+            files += " " + f;
+        }
+      std::cout << "rockfill: files:" << files << "\n";
+      if (!plots.empty())
+        std::cout << "rockfill: plots:" << plots << "\n";
+      return status;
+    }
+  } // namespace
+
+  int
+  cli_main(int argc, char **argv)
+  {
+    try
+      {
+        const Options o = parse_options(argc, argv);
+        if (o.command == "--help" || o.command == "-h")
+          {
+            std::cout << version_text() << "\n" << usage_text;
+            return 0;
+          }
+        if (o.command == "--version")
+          {
+            std::cout << version_text() << "\n";
+            return 0;
+          }
+        if (o.command == "print-parameters")
+          return print_parameters(o);
+        return run(o, argc, argv);
+      }
+    catch (const InputError &e)
+      {
+        for (const auto &line : e.lines())
+          std::cerr << "rockfill: error: " << line << "\n";
+        return 2;
+      }
+    catch (const std::exception &e)
+      {
+        std::cerr << "rockfill: error: " << e.what() << "\n";
+        return 1;
+      }
+  }
+} // namespace rockfill::cases

@@ -1,0 +1,114 @@
+// The run's output folder: atomic file writes, CSV tables and ParaView
+// snapshot series (the output contract of DESIGN.md).
+#pragma once
+
+#include <functional>
+#include <ostream>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace rockfill::cases
+{
+  /**
+   * @brief A folder that receives a run's results. Every file is written
+   * to "NAME.tmp" and renamed when complete, so that an interrupted run
+   * never leaves a half-written file that looks whole.
+   */
+  class OutputFolder
+  {
+  public:
+    /// Creates the folder (and its parents) if needed.
+    explicit OutputFolder(const std::string &path);
+
+    const std::string &
+    path() const
+    {
+      return path_;
+    }
+
+    /// Full path of a file in the folder.
+    std::string
+    file(const std::string &name) const;
+
+    /// Writes `name` through `writer`, atomically.
+    void
+    write(const std::string                         &name,
+          const std::function<void(std::ostream &)> &writer);
+
+    /// Records a file that was written into the folder by other means
+    /// (e.g. a plot renamed into place by an external program).
+    void
+    add_written(const std::string &name);
+
+    /// Files written so far (names relative to the folder), in order.
+    const std::vector<std::string> &
+    written() const
+    {
+      return written_;
+    }
+
+  private:
+    std::string              path_;
+    std::vector<std::string> written_;
+  };
+
+  /// A table of numbers with a header row of names (units in the names).
+  class CsvTable
+  {
+  public:
+    explicit CsvTable(std::vector<std::string> columns)
+      : columns_(std::move(columns))
+    {}
+
+    void
+    add_row(std::vector<double> row);
+
+    std::size_t
+    n_rows() const
+    {
+      return rows_.size();
+    }
+
+    const std::vector<std::string> &
+    columns() const
+    {
+      return columns_;
+    }
+
+    const std::vector<std::vector<double>> &
+    rows() const
+    {
+      return rows_;
+    }
+
+    void
+    write(std::ostream &out) const;
+
+  private:
+    std::vector<std::string>         columns_;
+    std::vector<std::vector<double>> rows_;
+  };
+
+  /**
+   * @brief A ParaView time series NAME.pvd of files NAME_0000.vtu, ...;
+   * the .pvd is rewritten after each snapshot so that it always lists the
+   * files that exist.
+   */
+  class SnapshotSeries
+  {
+  public:
+    explicit SnapshotSeries(std::string name)
+      : name_(std::move(name))
+    {}
+
+    void
+    add(OutputFolder                              &folder,
+        double                                     time,
+        const std::function<void(std::ostream &)> &vtu_writer);
+
+  private:
+    std::string                                 name_;
+    std::vector<std::pair<double, std::string>> entries_;
+  };
+} // namespace rockfill::cases

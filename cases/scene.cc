@@ -1,0 +1,66 @@
+// Scene registry and the parameters every scene has.
+#include "scene.h"
+
+#include "box_scene.h"
+#include "input_error.h"
+
+#include <filesystem>
+
+namespace rockfill::cases
+{
+  std::string
+  SceneInfo::resolve(const std::string &path) const
+  {
+    const std::filesystem::path p(path);
+    if (p.is_absolute() || directory.empty())
+      return p.string();
+    return (std::filesystem::path(directory) / p).lexically_normal().string();
+  }
+
+  std::vector<std::string>
+  scene_types()
+  {
+    return {"box"};
+  }
+
+  std::unique_ptr<Scene>
+  create_scene(const std::string &type)
+  {
+    if (type == "box")
+      return std::make_unique<BoxScene>();
+    std::string allowed;
+    for (const auto &t : scene_types())
+      allowed += (allowed.empty() ? "" : "|") + t;
+    throw InputError("parameter 'scene/type' = '" + type +
+                     "' is not a scene type; allowed: " + allowed);
+  }
+
+  void
+  declare_common_parameters(dealii::ParameterHandler &prm)
+  {
+    namespace Patterns = dealii::Patterns;
+    std::string types;
+    for (const auto &t : scene_types())
+      types += (types.empty() ? "" : "|") + t;
+    prm.enter_subsection("scene");
+    prm.declare_entry("type", scene_types().front(), Patterns::Selection(types),
+                      "What the scene is: box = disks settling in a box and "
+                      "compressed by the top wall");
+    prm.declare_entry("name", "", Patterns::Anything(),
+                      "Name of the run; the default output folder is "
+                      "results/<name>. Empty = the scene file's name");
+    prm.declare_entry("seed", "1", Patterns::Integer(0),
+                      "Seed of every random choice of the scene (same seed, "
+                      "same run)");
+    prm.leave_subsection();
+    prm.enter_subsection("output");
+    prm.declare_entry("directory", "", Patterns::Anything(),
+                      "Output folder; empty = results/<scene name> (the "
+                      "--output option overrides it)");
+    prm.declare_entry("plots", "true", Patterns::Bool(),
+                      "Write PNG plots (needs gnuplot)");
+    prm.declare_entry("progress", "true", Patterns::Bool(),
+                      "Show a progress line on stderr while running");
+    prm.leave_subsection();
+  }
+} // namespace rockfill::cases
