@@ -143,9 +143,9 @@ namespace rockfill::cases
       std::cout << "# rockfill " << ROCKFILL_VERSION << ": parameters of scene "
                 << "type '" << s.type << "'"
                 << (o.scene.empty() ? "" : " as set by " + o.scene) << "\n"
-                << "# Each entry: documentation, then 'set NAME = VALUE' "
-                   "with its default and allowed values.\n";
-      s.prm.print_parameters(std::cout, dealii::ParameterHandler::PRM);
+                << "# Each entry: its documentation, default and allowed "
+                   "values, then 'set NAME = VALUE'.\n\n";
+      print_documented_parameters(s.prm, std::cout);
       return 0;
     }
 

@@ -311,6 +311,66 @@ namespace rockfill::cases
       throw InputError(errors);
   }
 
+  namespace
+  {
+    /// documentation text wrapped into '# ' comment lines
+    void
+    comment(std::ostream &out, const std::string &indent, const std::string &text)
+    {
+      std::istringstream words(text);
+      std::string        word, line;
+      while (words >> word)
+        {
+          if (!line.empty() && indent.size() + line.size() + word.size() > 76)
+            {
+              out << indent << "# " << line << "\n";
+              line.clear();
+            }
+          line += (line.empty() ? "" : " ") + word;
+        }
+      if (!line.empty())
+        out << indent << "# " << line << "\n";
+    }
+
+    void
+    print_node(std::ostream &out, const boost::property_tree::ptree &node,
+               const std::string &indent)
+    {
+      for (const auto &[key, child] : node)
+        {
+          if (child.count("pattern_description") && child.count("value"))
+            {
+              comment(out, indent, child.get<std::string>("documentation"));
+              out << indent << "#   default: "
+                  << child.get<std::string>("default_value")
+                  << "   allowed: " << child.get<std::string>("pattern_description")
+                  << "\n"
+                  << indent << "set " << key << " = "
+                  << child.get<std::string>("value") << "\n\n";
+            }
+          else
+            {
+              out << indent << "subsection " << key << "\n\n";
+              print_node(out, child, indent + "  ");
+              out << indent << "end\n\n";
+            }
+        }
+    }
+  } // namespace
+
+  void
+  print_documented_parameters(const dealii::ParameterHandler &prm,
+                              std::ostream                   &out)
+  {
+    std::stringstream json;
+    prm.print_parameters(json, static_cast<dealii::ParameterHandler::OutputStyle>(
+                                 dealii::ParameterHandler::JSON |
+                                 dealii::ParameterHandler::KeepDeclarationOrder));
+    boost::property_tree::ptree tree;
+    boost::property_tree::read_json(json, tree);
+    print_node(out, tree, "");
+  }
+
   std::string
   parameters_as_json(const dealii::ParameterHandler &prm)
   {

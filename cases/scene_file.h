@@ -58,6 +58,15 @@ namespace rockfill::cases
   apply_assignments(dealii::ParameterHandler      &prm,
                     const std::vector<Assignment> &assignments);
 
+  /**
+   * @brief Prints every parameter in scene-file syntax, in declaration
+   * order: its documentation, its default and allowed values as comments,
+   * then "set NAME = VALUE" with the current value.
+   */
+  void
+  print_documented_parameters(const dealii::ParameterHandler &prm,
+                              std::ostream                   &out);
+
   /// The parameters of prm as a JSON object of values (no documentation).
   std::string
   parameters_as_json(const dealii::ParameterHandler &prm);
