@@ -3,6 +3,7 @@ add_library(rockfill_cases STATIC
   box_scene.cc
   cli.cc
   dem_parameters.cc
+  grain_parameters.cc
   json.cc
   output_folder.cc
   plot.cc

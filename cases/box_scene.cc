@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <filesystem>
 #include <sstream>
 
@@ -30,7 +31,7 @@ namespace rockfill::cases
       left   = 3
     };
 
-    const std::vector<std::string> history_columns = {
+    const std::vector<std::string> base_columns = {
       "time_s",
       "step",
       "stage",
@@ -45,6 +46,9 @@ namespace rockfill::cases
       "n_contacts",
       "coordination_number",
       "time_step_s"};
+    const std::vector<std::string> grain_columns = {"broken_bonds",
+                                                    "broken_bond_fraction",
+                                                    "n_fragments"};
   } // namespace
 
   void
@@ -61,6 +65,7 @@ namespace rockfill::cases
                       "packing file's 'top_wall' header value");
     prm.leave_subsection();
     ContactParameters::declare(prm, "walls", "member-wall contacts");
+    GrainSceneParameters::declare(prm);
 
     prm.enter_subsection("packing");
     prm.declare_entry("source", "random", Patterns::Selection("random|file"),
@@ -134,6 +139,7 @@ namespace rockfill::cases
     p_.contact.parse(prm);
     p_.integration.parse(prm);
     p_.wall.parse(prm, "walls");
+    p_.grains.parse(prm);
 
     prm.enter_subsection("box");
     p_.width  = prm.get_double("width");
@@ -249,9 +255,14 @@ namespace rockfill::cases
                 << height << "] m";
             throw InputError(msg.str());
           }
-        sim_.particles.add_disk(c, r, p_.density);
-        solid_area_ += M_PI * r * r;
+        if (!p_.grains.enabled)
+          {
+            sim_.particles.add_disk(c, r, p_.density);
+            solid_area_ += M_PI * r * r;
+          }
       }
+    if (p_.grains.enabled)
+      make_grains(pack, info);
 
     // counter-clockwise box: each wall's normal points inside
     const dem::Vec<2> corner[4] = {{0.0, 0.0},
@@ -284,6 +295,59 @@ namespace rockfill::cases
       }
   }
 
+  void
+  BoxScene::make_grains(const dem::Packing<2> &pack, const SceneInfo &info)
+  {
+    // one seed per grain, derived from the scene seed (same seed, same
+    // grains); a random orientation per grain
+    std::mt19937_64                        rng(info.seed);
+    std::uniform_real_distribution<double> turn(0.0, 2.0 * M_PI);
+    const auto sampler = p_.grains.strength_sampler(info.seed + 0x9e3779b97f4a7c15ULL);
+    std::vector<unsigned> body_grain;
+    try
+      {
+        for (std::size_t i = 0; i < pack.radii.size(); ++i)
+          {
+            const std::uint64_t grain_seed = rng();
+            const double        angle      = turn(rng);
+            const auto g = dem::build_grain(pack.radii[i], p_.grains.builder, grain_seed);
+            const double bond_radius =
+              p_.grains.radius_multiplier * p_.grains.builder.member_ratio * pack.radii[i];
+            grains_.push_back(dem::add_grain(sim_, g, pack.centres[i], angle,
+                                             p_.density,
+                                             p_.grains.bond_properties(bond_radius),
+                                             i, sampler));
+            clumps_outside_ += g.n_clumps_outside(p_.grains.builder);
+            body_grain.resize(sim_.particles.n_bodies(), i);
+            for (const double r : g.radii)
+              solid_area_ += M_PI * r * r;
+          }
+      }
+    catch (const std::invalid_argument &e)
+      {
+        throw InputError(std::string("grains: ") + e.what());
+      }
+    if (p_.grains.track_fragments)
+      {
+        fragments_ = std::make_unique<dem::FragmentTracker>(sim_.particles,
+                                                            sim_.bonds(),
+                                                            body_grain);
+        sim_.end_of_step_hooks.push_back([this](dem::Simulation<2> &s) {
+          if (!s.newly_broken_bonds().empty())
+            fragments_->update(s.bonds(), s.n_steps());
+        });
+      }
+  }
+
+  std::vector<std::string>
+  BoxScene::history_columns() const
+  {
+    std::vector<std::string> c = base_columns;
+    if (p_.grains.enabled)
+      c.insert(c.end(), grain_columns.begin(), grain_columns.end());
+    return c;
+  }
+
   double
   BoxScene::void_ratio() const
   {
@@ -305,8 +369,8 @@ namespace rockfill::cases
   std::vector<double>
   BoxScene::history_row(const unsigned stage) const
   {
-    const auto &d = sim_.diagnostics();
-    return {sim_.time(),
+    const auto         &d = sim_.diagnostics();
+    std::vector<double> row{sim_.time(),
             static_cast<double>(sim_.n_steps()),
             static_cast<double>(stage),
             sim_.walls[top].a.y(),
@@ -320,6 +384,15 @@ namespace rockfill::cases
             static_cast<double>(d.n_contacts),
             2.0 * d.n_contacts / sim_.particles.n_bodies(),
             sim_.time_step()};
+    if (p_.grains.enabled)
+      {
+        const auto  *b      = sim_.bonds();
+        const double broken = b ? static_cast<double>(b->n_broken()) : 0.0;
+        row.push_back(broken);
+        row.push_back(b && b->size() > 0 ? broken / b->size() : 0.0);
+        row.push_back(fragments_ ? fragments_->n_fragments() : std::nan(""));
+      }
+    return row;
   }
 
   void
@@ -328,8 +401,10 @@ namespace rockfill::cases
     dealii::TimerOutput timer(MPI_COMM_SELF, std::cout,
                               dealii::TimerOutput::never,
                               dealii::TimerOutput::wall_times);
-    CsvTable history(history_columns), stages(history_columns);
-    SnapshotSeries members("members"), contacts("contacts"), walls("walls");
+    CsvTable history(history_columns()), stages(history_columns());
+    CsvTable psd({"stage", "size_m", "mass_fraction_passing"});
+    SnapshotSeries members("members"), contacts("contacts"), walls("walls"),
+      bonds("bonds");
     auto snapshot = [&]() {
       dealii::TimerOutput::Scope scope(timer, "output");
       members.add(ctx.output, sim_.time(), [&](std::ostream &o) {
@@ -341,7 +416,19 @@ namespace rockfill::cases
       });
       walls.add(ctx.output, sim_.time(),
                 [&](std::ostream &o) { dem::write_walls_vtu(o, sim_.walls); });
+      if (sim_.bonds())
+        bonds.add(ctx.output, sim_.time(), [&](std::ostream &o) {
+          dem::write_bonds_vtu(o, sim_.particles, *sim_.bonds());
+        });
     };
+    auto record_psd = [&](const unsigned stage) {
+      if (!fragments_)
+        return;
+      for (const auto &pt :
+           dem::particle_size_distribution(fragments_->fragments(sim_.particles)))
+        psd.add_row({static_cast<double>(stage), pt.size, pt.fraction_passing});
+    };
+    record_psd(0);
     Json &stage_list = ctx.summary["stages"] = Json::array();
     snapshot();
 
@@ -381,6 +468,7 @@ namespace rockfill::cases
       sim_.request_diagnostics();
       sim_.step();
       stages.add_row(history_row(0));
+      record_psd(1);
     }
     stage_list.push(settle.to_json());
     snapshot();
@@ -440,6 +528,7 @@ namespace rockfill::cases
       sim_.request_diagnostics();
       sim_.step();
       stages.add_row(history_row(1));
+      record_psd(2);
     }
     stage_list.push(compression.to_json());
     snapshot();
@@ -449,6 +538,8 @@ namespace rockfill::cases
       dealii::TimerOutput::Scope scope(timer, "output");
       ctx.output.write("history.csv", [&](std::ostream &o) { history.write(o); });
       ctx.output.write("stages.csv", [&](std::ostream &o) { stages.write(o); });
+      if (fragments_)
+        ctx.output.write("psd.csv", [&](std::ostream &o) { psd.write(o); });
       if (ctx.info.plots)
         {
           std::string msg;
@@ -522,6 +613,16 @@ namespace rockfill::cases
     counts.set("bodies", sim_.particles.n_bodies());
     counts.set("members", sim_.particles.n_members());
     counts.set("walls", static_cast<unsigned>(sim_.walls.size()));
+    if (p_.grains.enabled)
+      {
+        counts.set("grains", static_cast<unsigned>(grains_.size()));
+        counts.set("clumps", sim_.particles.n_bodies());
+        counts.set("clumps_outside_size_tolerance", clumps_outside_);
+        counts.set("bonds", sim_.bonds()->size());
+        counts.set("broken_bonds", sim_.bonds()->n_broken());
+        if (fragments_)
+          counts.set("fragments", fragments_->n_fragments());
+      }
     counts.set("contacts", d.n_contacts);
     counts.set("wall_contacts", d.n_wall_contacts);
     counts.set("steps", sim_.n_steps());

@@ -3,9 +3,15 @@
 #pragma once
 
 #include "dem_parameters.h"
+#include "grain_parameters.h"
 #include "scene.h"
 
+#include <dem/fragments.h>
+#include <dem/grain_builder.h>
+#include <dem/packing.h>
 #include <dem/simulation.h>
+
+#include <memory>
 
 namespace rockfill::cases
 {
@@ -15,6 +21,9 @@ namespace rockfill::cases
    * is below tolerance or a limit), then compression by the top wall:
    * servo to a target stress (until stress and equilibrium tolerances
    * hold, or a limit) or constant velocity (for a fixed duration/steps).
+   * With `grains/enabled`, every disk is an exo-disk replaced by a
+   * crushable grain (grain builder), and the run records broken bonds,
+   * fragments and the PSD at stage ends.
    */
   class BoxScene : public Scene
   {
@@ -54,12 +63,20 @@ namespace rockfill::cases
       unsigned long compression_steps    = 0;
       // recording
       unsigned      rows_per_stage = 200;
+      // crushable grains (off: plain disks, no bonds)
+      GrainSceneParameters grains;
     };
 
   private:
+    /// the history's column names (grain columns only with grains)
+    std::vector<std::string>
+    history_columns() const;
     /// one row of the history: the state after the current step
     std::vector<double>
     history_row(unsigned stage) const;
+    /// builds the grains from the packing's exo-disks
+    void
+    make_grains(const dem::Packing<2> &pack, const SceneInfo &info);
     double
     void_ratio() const;
     /// normal stress of a side wall over the specimen height, Pa
@@ -70,5 +87,8 @@ namespace rockfill::cases
     SceneInfo          info_;
     dem::Simulation<2> sim_;
     double             solid_area_ = 0.0;
+    std::vector<dem::GrainRecord>         grains_;
+    std::unique_ptr<dem::FragmentTracker> fragments_;
+    unsigned                              clumps_outside_ = 0;
   };
 } // namespace rockfill::cases

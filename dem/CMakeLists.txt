@@ -1,8 +1,11 @@
 # dem/: the discrete element core. No deal.II here: it builds fast and is
 # testable alone (Eigen, Boost and the standard library only).
 add_library(rockfill_dem STATIC
+  bond_set.cc
   clump.cc
   contact_forces.cc
+  fragments.cc
+  grain_builder.cc
   integrator.cc
   neighbor_list.cc
   packing.cc

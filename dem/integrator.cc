@@ -36,8 +36,11 @@ namespace rockfill::dem
         double       M  = p.torque[b];
         const Vec<2> v0 = p.v[b];
         const double w0 = p.w[b];
-        if (diagnostics)
-          t.sum_unbalanced += F.norm();
+        if (diagnostics && p.inv_mass[b] > 0.0) // not for prescribed bodies
+          {
+            t.sum_unbalanced += F.norm();
+            ++t.n_free;
+          }
         if (alpha > 0.0)
           {
             F.x() = damped(F.x(), v0.x(), alpha);

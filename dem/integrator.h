@@ -9,7 +9,8 @@ namespace rockfill::dem
   /// Sums over the bodies gathered during one integration step.
   struct IntegrationTally
   {
-    double sum_unbalanced = 0.0; ///< sum of |F + m g| over free bodies, N
+    double   sum_unbalanced = 0.0; ///< sum of |F + m g| over free bodies, N
+    unsigned n_free         = 0;   ///< bodies whose motion is not prescribed
     double kinetic_energy = 0.0; ///< J, at step n (mean of half steps)
     double gravity_energy = 0.0; ///< -sum m g.x at step n, J
   };

@@ -47,6 +47,18 @@ namespace rockfill::dem
     unsigned
     add_disk(const V &centre, double radius, double density);
 
+    /**
+     * Prescribes the motion of a body: its velocity and spin stay as set
+     * (inverse mass and inertia 0), whatever the loads; its mass still
+     * enters the critical time step and the dashpots.
+     */
+    void
+    fix_body(const unsigned b)
+    {
+      inv_mass[b]    = 0.0;
+      inv_inertia[b] = 0.0;
+    }
+
     unsigned
     n_bodies() const
     {

@@ -40,6 +40,15 @@ namespace rockfill::dem
   }
 
   template <int dim>
+  BondSet<dim> &
+  Simulation<dim>::enable_bonds()
+  {
+    if (!bonds_)
+      bonds_ = std::make_unique<BondSet<dim>>();
+    return *bonds_;
+  }
+
+  template <int dim>
   void
   Simulation<dim>::properties_changed()
   {
@@ -52,7 +61,8 @@ namespace rockfill::dem
   void
   Simulation<dim>::update_time_step()
   {
-    critical_ = critical_time_step(particles, neighbors_, walls, contact);
+    critical_ =
+      critical_time_step(particles, neighbors_, walls, contact, bonds_.get());
     if (settings.time_step > 0.0)
       {
         if (settings.time_step > critical_.dt)
@@ -111,6 +121,14 @@ namespace rockfill::dem
       compute_contact_forces(particles, neighbors_, walls, contact, dt_, diag);
     profile_.seconds[StepProfile::contact_forces] += seconds_since(t0);
 
+    BondTally bond_tally;
+    if (bonds_)
+      {
+        t0         = Clock::now();
+        bond_tally = bonds_->compute_forces(particles, dt_, n_steps_, diag);
+        profile_.seconds[StepProfile::bond_forces] += seconds_since(t0);
+      }
+
     t0 = Clock::now();
     for (auto &h : post_force_hooks)
       h(*this);
@@ -135,14 +153,16 @@ namespace rockfill::dem
         diagnostics_.time           = time_;
         diagnostics_.step           = n_steps_;
         diagnostics_.kinetic_energy = it.kinetic_energy;
-        diagnostics_.elastic_energy = last_tally_.elastic_energy;
+        diagnostics_.elastic_energy =
+          last_tally_.elastic_energy + bond_tally.elastic_energy;
+        diagnostics_.max_bond_stress_ratio = bond_tally.max_stress_ratio;
         diagnostics_.gravity_energy = it.gravity_energy;
         const unsigned long nc =
           last_tally_.n_contacts + last_tally_.n_wall_contacts;
         diagnostics_.n_contacts      = last_tally_.n_contacts;
         diagnostics_.n_wall_contacts = last_tally_.n_wall_contacts;
         const double mean_unbalanced =
-          it.sum_unbalanced / particles.n_bodies();
+          it.n_free > 0 ? it.sum_unbalanced / it.n_free : 0.0;
         diagnostics_.unbalanced_ratio =
           nc > 0 ? mean_unbalanced / (last_tally_.sum_force / nc) :
                    (mean_unbalanced > 0.0 ?

@@ -2,6 +2,7 @@
 // loads, integration, wall motion, hooks.
 #pragma once
 
+#include "bond_set.h"
 #include "contact_forces.h"
 #include "contact_law.h"
 #include "integrator.h"
@@ -12,6 +13,7 @@
 
 #include <array>
 #include <functional>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -43,12 +45,13 @@ namespace rockfill::dem
     double        time            = 0.0; ///< s (step n)
     unsigned long step            = 0;
     double        kinetic_energy  = 0.0; ///< J
-    double        elastic_energy  = 0.0; ///< J, contacts
+    double        elastic_energy  = 0.0; ///< J, contacts and bonds
     double        gravity_energy  = 0.0; ///< J, -sum m g.x
     /// mean |F + m g| over bodies / mean |F| over contacts (PFC ratio)
     double        unbalanced_ratio = 0.0;
     unsigned long n_contacts      = 0; ///< touching member pairs
     unsigned long n_wall_contacts = 0;
+    double        max_bond_stress_ratio = 0.0; ///< 0 without bonds
 
     double
     total_energy() const
@@ -64,6 +67,7 @@ namespace rockfill::dem
     {
       neighbor_search,
       contact_forces,
+      bond_forces,
       integration,
       walls_and_hooks,
       n_phases
@@ -74,6 +78,7 @@ namespace rockfill::dem
     {
       static const char *names[] = {"neighbor_search",
                                     "contact_forces",
+                                    "bond_forces",
                                     "integration",
                                     "walls_and_hooks"};
       return names[p];
@@ -87,7 +92,8 @@ namespace rockfill::dem
    * then step(). One step n -> n+1:
    *   1. rebuild the neighbour lists if some member or wall moved more than
    *      half the skin (and recompute the critical step);
-   *   2. contact forces of step n on members and walls;
+   *   2. contact forces of step n on members and walls, then bond forces
+   *      (bonds break here);
    *   3. post-force hooks (coupling, observers that need the loads);
    *   4. member loads -> body force and torque; leapfrog with damping;
    *   5. servo update and motion of the walls; members from their bodies;
@@ -128,6 +134,33 @@ namespace rockfill::dem
     diagnostics() const
     {
       return diagnostics_;
+    }
+
+    /**
+     * Creates the (empty) bond set; a model without it has no bond arrays
+     * and spends no time on bonds. Returns the set.
+     */
+    BondSet<dim> &
+    enable_bonds();
+
+    /// The bonds, or nullptr if the model has none.
+    BondSet<dim> *
+    bonds()
+    {
+      return bonds_.get();
+    }
+    const BondSet<dim> *
+    bonds() const
+    {
+      return bonds_.get();
+    }
+
+    /// Bonds broken in the last step (indices into bonds()).
+    const std::vector<unsigned> &
+    newly_broken_bonds() const
+    {
+      static const std::vector<unsigned> none;
+      return bonds_ ? bonds_->newly_broken : none;
     }
 
     /// Call after changing contact or wall stiffness, damping or masses:
@@ -187,6 +220,7 @@ namespace rockfill::dem
     update_time_step();
 
     NeighborList<dim> neighbors_;
+    std::unique_ptr<BondSet<dim>> bonds_;
     CriticalStep      critical_;
     Diagnostics       diagnostics_;
     ContactTally      last_tally_;

@@ -12,7 +12,8 @@ namespace rockfill::dem
   critical_time_step(const Particles<dim>         &p,
                      const NeighborList<dim>      &nl,
                      const std::vector<Wall<dim>> &walls,
-                     const LinearContact          &law)
+                     const LinearContact          &law,
+                     const BondSet<dim>           *bonds)
   {
     const unsigned      nb = p.n_bodies(), nm = p.n_members();
     std::vector<double> k_tran(nb, 0.0), k_rot(nb, 0.0);
@@ -45,6 +46,22 @@ namespace rockfill::dem
             k_rot[p.body[m]] += walls[w].ks * arm[m] * arm[m];
           }
       }
+
+    if (bonds)
+      for (unsigned k = 0; k < bonds->size(); ++k)
+        {
+          if (bonds->state[k] != BondState::intact)
+            continue;
+          const auto  &s   = bonds->section[k];
+          const double kt  = std::max(bonds->kn[k], bonds->ks[k]) * s.area;
+          const double kb  = bonds->kn[k] * s.inertia;
+          const double ksa = bonds->ks[k] * s.area;
+          for (const unsigned m : {bonds->a[k], bonds->b[k]})
+            {
+              k_tran[p.body[m]] += kt;
+              k_rot[p.body[m]] += kb + ksa * arm[m] * arm[m];
+            }
+        }
 
     CriticalStep best;
     best.dt = std::numeric_limits<double>::infinity();
@@ -81,5 +98,6 @@ namespace rockfill::dem
   critical_time_step<2>(const Particles<2> &,
                         const NeighborList<2> &,
                         const std::vector<Wall<2>> &,
-                        const LinearContact &);
+                        const LinearContact &,
+                        const BondSet<2> *);
 } // namespace rockfill::dem

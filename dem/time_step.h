@@ -2,6 +2,7 @@
 // inertias and the stiffness of the contacts each body can have.
 #pragma once
 
+#include "bond_set.h"
 #include "contact_law.h"
 #include "neighbor_list.h"
 #include "particles.h"
@@ -32,12 +33,15 @@ namespace rockfill::dem
    * that the step stays finite. The result is min_i dt_i times the viscous
    * correction sqrt(1 + beta^2) - beta of the central-difference scheme
    * for a damped oscillator (Belytschko, Liu & Moran 2000, §6.4), beta the
-   * largest damping ratio.
+   * largest damping ratio. Intact parallel bonds add max(kn, ks) A to
+   * K_i and kn I + ks A l^2 to K_rot,i of both bodies (PFC's
+   * pbTransStiff and pbAngStiff, physics.md §1).
    */
   template <int dim>
   CriticalStep
   critical_time_step(const Particles<dim>         &particles,
                      const NeighborList<dim>      &neighbors,
                      const std::vector<Wall<dim>> &walls,
-                     const LinearContact          &law);
+                     const LinearContact          &law,
+                     const BondSet<dim>           *bonds = nullptr);
 } // namespace rockfill::dem

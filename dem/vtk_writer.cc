@@ -122,6 +122,32 @@ namespace rockfill::dem
   }
 
   void
+  write_bonds_vtu(std::ostream &out, const Particles<2> &p,
+                  const BondSet<2> &b)
+  {
+    const std::size_t n = b.size();
+    out << std::setprecision(9);
+    header(out, 2 * n, n);
+    points(out, 2 * n, [&](std::size_t k) {
+      return p.mx[k % 2 == 0 ? b.a[k / 2] : b.b[k / 2]];
+    });
+    cells(out, n, 2, 3 /* VTK_LINE */);
+    out << "<CellData Scalars=\"stress_ratio\">\n";
+    scalar(out, "intact", "UInt8", n, [&](std::size_t k) {
+      return b.state[k] == BondState::intact ? 1 : 0;
+    });
+    scalar(out, "state", "UInt8", n, [&](std::size_t k) {
+      return static_cast<int>(b.state[k]);
+    });
+    scalar(out, "normal_force_N", "Float64", n, [&](std::size_t k) { return b.load[k].fn; });
+    scalar(out, "shear_force_N", "Float64", n, [&](std::size_t k) { return b.load[k].fs; });
+    scalar(out, "moment_N_m", "Float64", n, [&](std::size_t k) { return b.load[k].m; });
+    scalar(out, "stress_ratio", "Float64", n, [&](std::size_t k) { return b.stress_ratio[k]; });
+    out << "</CellData>\n";
+    footer(out);
+  }
+
+  void
   write_walls_vtu(std::ostream &out, const std::vector<Wall<2>> &w)
   {
     const std::size_t n = w.size();

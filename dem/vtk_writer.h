@@ -2,6 +2,7 @@
 // VTK XML unstructured grids (.vtu), and .pvd time series.
 #pragma once
 
+#include "bond_set.h"
 #include "contact_forces.h"
 #include "particles.h"
 #include "wall.h"
@@ -26,6 +27,14 @@ namespace rockfill::dem
   write_contacts_vtu(std::ostream                        &out,
                      const Particles<2>                  &particles,
                      const std::vector<ContactRecord<2>> &contacts);
+
+  /// Bonds as lines between the member centres, with cell data intact
+  /// (1/0), state (0 intact, 1 broken in tension, 2 in shear),
+  /// normal_force_N (tension positive), shear_force_N, moment_N_m and
+  /// stress_ratio = max(sigma/sigma_c, tau/tau_c).
+  void
+  write_bonds_vtu(std::ostream &out, const Particles<2> &particles,
+                  const BondSet<2> &bonds);
 
   /// Walls as line segments with their normal force (N) and stress (Pa).
   void

@@ -1,0 +1,58 @@
+// Scene-file parameters of crushable grains: the builder, the parallel
+// bonds and their (optionally random) strengths.
+#pragma once
+
+#include <dem/bond_set.h>
+#include <dem/grain_builder.h>
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <cstdint>
+#include <functional>
+#include <random>
+#include <string>
+
+namespace rockfill::cases
+{
+  /**
+   * @brief subsection `grains`: whether disks are crushable grains, how
+   * the builder makes them, and their parallel bonds.
+   *
+   * Bond stiffness is given per bond (N/m, as the source paper gives it)
+   * or per area (N/m^3); the conversion k = K/A, A = 2 R t, is
+   * dem::per_area_stiffness() (the one place it happens).
+   */
+  struct GrainSceneParameters
+  {
+    bool        enabled         = false;
+    bool        track_fragments = true;
+    dem::GrainParameters builder;
+    double      radius_multiplier = 0.5;
+    std::string stiffness_unit    = "per bond";
+    double      normal_stiffness  = 0.95e8;
+    double      shear_stiffness   = 0.95e8;
+    double      tensile_strength  = 1e6;
+    double      shear_strength    = 1e6;
+    std::string distribution      = "constant";
+    double      spread            = 0.0;
+
+    static void
+    declare(dealii::ParameterHandler &prm);
+    void
+    parse(dealii::ParameterHandler &prm);
+
+    /// Bond properties for a bond of radius R (stiffness per area).
+    dem::BondProperties
+    bond_properties(double bond_radius) const;
+
+    /**
+     * The strength sampler of the scene: empty for constant strengths;
+     * otherwise draws (tensile, shear) strengths from the distribution
+     * (normal: mean the strength, standard deviation spread x mean,
+     * truncated to positive values by redrawing; weibull: scale the
+     * strength, modulus spread), each bond drawing both with one factor.
+     */
+    std::function<std::pair<double, double>()>
+    strength_sampler(std::uint64_t seed) const;
+  };
+} // namespace rockfill::cases

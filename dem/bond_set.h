@@ -1,0 +1,101 @@
+// All parallel bonds of a model, struct of arrays, and their force loop.
+#pragma once
+
+#include "parallel_bond.h"
+#include "particles.h"
+
+#include <vector>
+
+namespace rockfill::dem
+{
+  /// Stiffness and strength of a bond (per-area stiffness, N/m^3).
+  struct BondProperties
+  {
+    double kn                = 0.0; ///< normal stiffness per area, N/m^3
+    double ks                = 0.0; ///< shear stiffness per area, N/m^3
+    double tensile_strength  = 0.0; ///< sigma_c, Pa
+    double shear_strength    = 0.0; ///< tau_c, Pa
+    double radius_multiplier = 1.0; ///< lambda: R = lambda min(r_a, r_b)
+  };
+
+  /// What one bond update counted.
+  struct BondTally
+  {
+    unsigned long n_broken_now     = 0;   ///< bonds broken in this step
+    double        max_stress_ratio = 0.0; ///< max over intact bonds
+    double        elastic_energy   = 0.0; ///< J (only with diagnostics)
+  };
+
+  template <int dim>
+  class BondSet;
+
+  /**
+   * @brief The parallel bonds of a 2D model (physics.md §2).
+   *
+   * A bond joins two members of different bodies. It acts in parallel with
+   * the linear contact of the pair (which only acts while they overlap);
+   * when it breaks its loads and stiffness are gone at once and the pair
+   * goes on as an ordinary frictional contact. Bond forces act at the
+   * contact point of the pair (the arms r - d/2 of the contact law).
+   */
+  template <>
+  class BondSet<2>
+  {
+  public:
+    /// Adds a bond between members a and b; returns its index.
+    unsigned
+    add(const Particles<2>   &particles,
+        unsigned              a,
+        unsigned              b,
+        const BondProperties &properties,
+        unsigned              grain);
+
+    unsigned
+    size() const
+    {
+      return static_cast<unsigned>(a.size());
+    }
+
+    unsigned long
+    n_broken() const
+    {
+      return n_broken_;
+    }
+
+    /// Sets stiffness and strength of every intact bond (the section is
+    /// kept). Loads are kept, as when PFC properties are reassigned.
+    void
+    set_properties(double kn, double ks, double sigma_c, double tau_c);
+
+    /**
+     * Adds the bond loads of step n to the member loads, advances the
+     * bond histories by dt and breaks bonds that reach their strength.
+     * The indices of bonds broken in this call are in newly_broken.
+     */
+    BondTally
+    compute_forces(Particles<2> &particles,
+                   double        dt,
+                   unsigned long step,
+                   bool          diagnostics);
+
+    // ---- per bond ------------------------------------------------------
+    std::vector<unsigned>      a, b;    ///< the members
+    std::vector<unsigned>      grain;   ///< grain the bond belongs to
+    std::vector<BondSection2D> section;
+    std::vector<double>        kn, ks;  ///< N/m^3
+    std::vector<double>        sigma_c, tau_c; ///< Pa
+    std::vector<BondLoad2D>    load;
+    std::vector<BondState>     state;
+    std::vector<double>        stress_ratio; ///< max(sigma/sigma_c, tau/tau_c)
+    std::vector<unsigned long> broken_at_step;
+    /// a bond made between steps carries no load at its positions: its
+    /// first update adds no increment (the velocities of that step are
+    /// the motion before it existed)
+    std::vector<unsigned char> fresh;
+
+    std::vector<unsigned> newly_broken;
+
+  private:
+    unsigned long n_broken_ = 0;
+  };
+} // namespace rockfill::dem
