@@ -7,6 +7,9 @@
 #include <deal.II/base/mpi.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
 
 using namespace rockfill::fem;
 using namespace rockfill::fem::test;
@@ -119,6 +122,21 @@ TEST_CASE("the wall is really split over the ranks, and VTU output works in "
   const std::string path      = body.write_vtu(directory.string(), 0);
   CHECK(std::filesystem::exists(path));
   CHECK(std::filesystem::exists(directory / "test_body.pvd"));
+  // One piece per rank, each with the cells that rank owns (degree 1: one
+  // VTU cell per mesh cell), together the whole mesh.
+  std::ifstream     in(path);
+  const std::string vtu((std::istreambuf_iterator<char>(in)),
+                        std::istreambuf_iterator<char>());
+  unsigned int      n_pieces = 0, n_vtu_cells = 0;
+  const std::string key = "NumberOfCells=\"";
+  for (auto at = vtu.find(key); at != std::string::npos;
+       at      = vtu.find(key, at + 1))
+    {
+           ++n_pieces;
+           n_vtu_cells += std::stoul(vtu.substr(at + key.size()));
+    }
+  CHECK(n_pieces == 2);
+  CHECK(n_vtu_cells == stats.n_cells);
   // The tip moves the same on every rank (results are replicated).
   const double u_tip = body.displacement_at(Point<2>(0.02, 0.8))[0];
   CHECK(
