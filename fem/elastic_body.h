@@ -33,8 +33,9 @@ namespace rockfill::fem
    * Weak form (physics.md §8; plane strain in 2D with t = 1 m out of plane,
    * so a 2D force is N per 1 m slice, the convention of dem/): find u with
    * u = 0 on the supports such that for all admissible v
-   *   ∫_Ω (λ div v div u + 2μ ε(v):ε(u)) dV = Σ_k v(x_k)·F_k + ∫_Γp v·(-p n)
-   * dA, λ = Eν/((1+ν)(1-2ν)), μ = E/(2(1+ν)). Discretised with FE_Q(p)^dim on a
+   *   ∫_Ω (λ div v div u + 2μ ε(v):ε(u)) dV
+   *     = Σ_k v(x_k)·F_k + ∫_Γp v·(-p n) dA,
+   * λ = Eν/((1+ν)(1-2ν)), μ = E/(2(1+ν)). Discretised with FE_Q(p)^dim on a
    * parallel::shared::Triangulation (every rank holds the whole mesh, the
    * matrix and vectors are distributed PETSc objects, one code path for one
    * and N ranks), this is K u = f.
@@ -74,8 +75,8 @@ namespace rockfill::fem
       unsigned int last_n_iterations    = 0; ///< 1 for the direct solver
       double       setup_time_s         = 0; ///< mesh, dofs, constraints, K
       double       factorisation_time_s = 0; ///< last factorisation/AMG set-up
-      double       last_solve_time_s    = 0; ///< last solve(), incl. f assembly
-      double       total_solve_time_s   = 0; ///< all solve() calls
+      double last_solve_time_s  = 0; ///< last solve(): K u = f and u's ghosts
+      double total_solve_time_s = 0; ///< all solve() calls
     };
 
     /// Support of a face, as in ElasticBodyParameters.

@@ -11,18 +11,20 @@ namespace rockfill::fem
   /**
    * @brief How the stiffness system K u = f of an elastic body is solved.
    *
-   * Entries, declared in the caller's current subsection:
-   *
-   * | entry | pattern | default | meaning |
-   * |---|---|---|---|
-   * | `Method` | direct \| iterative | direct | MUMPS Cholesky factorisation
-   * kept for every new right-hand side, or preconditioned CG | |
-   * `Preconditioner` | gamg \| boomeramg | gamg | algebraic multigrid of the
-   * iterative method: PETSc GAMG with the rigid-body modes as near null space,
-   * or hypre BoomerAMG | | `Relative tolerance` | [1e-15, 1e-2] | 1e-10 |
-   * iterative method: stop when the residual norm is below this times the norm
-   * of the right-hand side | | `Maximum iterations` | [1, 100000] | 2000 |
-   * iterative method: the solve fails beyond this |
+   * Entries, declared in the caller's current subsection
+   * (`subsection Linear solver` of an elastic body):
+   * - `Method` (direct|iterative, default direct): a MUMPS Cholesky
+   *   factorisation kept for every new right-hand side, or preconditioned
+   *   CG for meshes too large to factorise.
+   * - `Preconditioner` (gamg|boomeramg, default gamg): the algebraic
+   *   multigrid of the iterative method; PETSc GAMG (smoothed aggregation)
+   *   given the rigid-body modes as near null space, or hypre BoomerAMG
+   *   (scalar classical AMG: on elasticity it needs ~8 times more CG
+   *   iterations than GAMG).
+   * - `Relative tolerance` ([1e-15, 1e-2], default 1e-10): the iterative
+   *   method stops when ||b - K x|| <= tolerance * ||b||.
+   * - `Maximum iterations` ([1, 100000], default 2000): the iterative solve
+   *   fails with an error beyond this.
    *
    * Nothing here touches PETSc or MPI: a scene can be parsed without them.
    */
