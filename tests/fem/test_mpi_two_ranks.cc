@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <iterator>
 #include <string>
 
@@ -89,6 +90,14 @@ TEST_CASE("one rank and all ranks give the same answer", "[.mpi][mpi]")
   // condition number of K (a slender wall: cond(K) ~ 1e7, so cond * eps ~
   // 1e-9; the serial direct solution itself carries that error, CG with
   // rtol 1e-12 comes as close). Observed: about 3e-10 for both.
+  if (rank == 0)
+    std::cout << "[fem] " << n_ranks
+              << " ranks vs 1: max |u_N - u_1| / max |u_1| = "
+              << max_difference(parallel_direct.face_u, serial.face_u) / scale
+              << " (direct), "
+              << max_difference(parallel_iterative.face_u, serial.face_u) /
+                   scale
+              << " (CG + GAMG, rtol 1e-12)\n";
   CHECK(max_difference(parallel_direct.face_u, serial.face_u) < 1e-8 * scale);
   CHECK(max_difference(parallel_direct.point_u, serial.point_u) < 1e-8 * scale);
   CHECK(max_difference(parallel_iterative.face_u, serial.face_u) <
