@@ -2,6 +2,9 @@
 add_library(rockfill_cases STATIC
   box_scene.cc
   cli.cc
+  crushing_campaign.cc
+  crushing_scene.cc
+  crushing_test.cc
   dem_parameters.cc
   grain_parameters.cc
   json.cc
@@ -10,6 +13,8 @@ add_library(rockfill_cases STATIC
   progress.cc
   scene.cc
   scene_file.cc
+  weibull.cc
+  weibull_command.cc
 )
 target_include_directories(rockfill_cases PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(rockfill_cases PUBLIC rockfill_dem)

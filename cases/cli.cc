@@ -5,10 +5,12 @@
 #include "json.h"
 #include "scene.h"
 #include "scene_file.h"
+#include "weibull_command.h"
 
 #include <dem/simulation.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -33,6 +35,11 @@ namespace rockfill::cases
       "  rockfill print-parameters [SCENE.prm] [--set ...]\n"
       "      Prints every parameter of the scene's type with its value,\n"
       "      default, allowed values and documentation.\n"
+      "  rockfill weibull FILE.csv [--column NAME] [--output DIR]\n"
+      "                  [--plotting-position \"mean rank|median rank|hazen\"]\n"
+      "      Weibull statistics (regression and maximum likelihood with 95 %\n"
+      "      intervals, exact Kolmogorov-Smirnov test) of one column of\n"
+      "      positive strengths; writes weibull.json and weibull.png.\n"
       "  rockfill --help | --version\n"
       "Options:\n"
       "  --output DIR     output folder of the run\n"
@@ -55,6 +62,7 @@ namespace rockfill::cases
       std::string              output;
       std::vector<std::string> sets;
       bool                     quiet = false;
+      std::string              column, plotting = "mean rank";
     };
 
     Options
@@ -66,9 +74,12 @@ namespace rockfill::cases
       o.command = argv[1];
       if (o.command == "--help" || o.command == "-h" || o.command == "--version")
         return o;
-      if (o.command != "run" && o.command != "print-parameters")
+      if (o.command != "run" && o.command != "print-parameters" &&
+          o.command != "weibull")
         throw InputError("unknown command '" + o.command +
-                         "'; allowed: run, print-parameters, --help, --version");
+                         "'; allowed: run, print-parameters, weibull, --help, "
+                         "--version");
+      const bool weibull = o.command == "weibull";
       for (int k = 2; k < argc; ++k)
         {
           const std::string a = argv[k];
@@ -77,13 +88,17 @@ namespace rockfill::cases
               throw InputError("option " + opt + " needs a value");
             return argv[++k];
           };
-          if (a == "--output" && o.command == "run")
+          if (a == "--output" && o.command != "print-parameters")
             o.output = value(a);
-          else if (a.rfind("--output=", 0) == 0 && o.command == "run")
+          else if (a.rfind("--output=", 0) == 0 && o.command != "print-parameters")
             o.output = a.substr(9);
-          else if (a == "--set")
+          else if (a == "--column" && weibull)
+            o.column = value(a);
+          else if (a == "--plotting-position" && weibull)
+            o.plotting = value(a);
+          else if (a == "--set" && !weibull)
             o.sets.push_back(value(a));
-          else if (a.rfind("--set=", 0) == 0)
+          else if (a.rfind("--set=", 0) == 0 && !weibull)
             o.sets.push_back(a.substr(6));
           else if (a == "--quiet" && o.command == "run")
             o.quiet = true;
@@ -98,12 +113,15 @@ namespace rockfill::cases
           else if (o.scene.empty())
             o.scene = a;
           else
-            throw InputError("unexpected argument '" + a +
-                             "' (one scene file only)");
+            throw InputError("unexpected argument '" + a + "' (one " +
+                             (weibull ? "CSV" : "scene") + " file only)");
         }
       if (o.command == "run" && o.scene.empty())
         throw InputError("'rockfill run' needs a scene file: rockfill run "
                          "SCENE.prm");
+      if (weibull && o.scene.empty())
+        throw InputError("'rockfill weibull' needs a CSV file: rockfill weibull "
+                         "FILE.csv [--column NAME]");
       return o;
     }
 
@@ -176,6 +194,14 @@ namespace rockfill::cases
       if (out_dir.empty())
         out_dir = (std::filesystem::path("results") / info.name).string();
 
+      // under mpirun, ranks > 0 compute but write nothing (no MPI call
+      // here: the rank is in the launcher's environment)
+      for (const char *name : {"OMPI_COMM_WORLD_RANK", "PMI_RANK"})
+        if (const char *v = std::getenv(name))
+          info.mpi_worker = std::atoi(v) > 0;
+      if (info.mpi_worker)
+        info.progress = false;
+
       s.scene->parse_parameters(s.prm);
       s.scene->prepare(info);
       const double prepare_s =
@@ -185,7 +211,7 @@ namespace rockfill::cases
       std::unique_ptr<OutputFolder> folder_ptr;
       try
         {
-          folder_ptr = std::make_unique<OutputFolder>(out_dir);
+          folder_ptr = std::make_unique<OutputFolder>(out_dir, !info.mpi_worker);
         }
       catch (const std::exception &e)
         {
@@ -242,6 +268,8 @@ namespace rockfill::cases
       t.set("total", std::chrono::duration<double>(Clock::now() - t0).count());
       write_summary();
 
+      if (info.mpi_worker)
+        return status;
       std::cout << "rockfill: run " << (status == 0 ? "ok" : "FAILED")
                 << "; results in " << folder.path() << "/\n";
       if (status != 0)
@@ -280,6 +308,23 @@ namespace rockfill::cases
           }
         if (o.command == "print-parameters")
           return print_parameters(o);
+        if (o.command == "weibull")
+          {
+            WeibullCommandOptions w;
+            w.file   = o.scene;
+            w.column = o.column;
+            w.output = o.output;
+            try
+              {
+                w.plotting = plotting_position_from_string(o.plotting);
+              }
+            catch (const std::invalid_argument &)
+              {
+                throw InputError("--plotting-position '" + o.plotting +
+                                 "': allowed: mean rank, median rank, hazen");
+              }
+            return run_weibull_command(w);
+          }
         return run(o, argc, argv);
       }
     catch (const InputError &e)

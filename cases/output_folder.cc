@@ -12,9 +12,12 @@
 
 namespace rockfill::cases
 {
-  OutputFolder::OutputFolder(const std::string &path)
+  OutputFolder::OutputFolder(const std::string &path, const bool enabled)
     : path_(path)
+    , enabled_(enabled)
   {
+    if (!enabled_)
+      return;
     std::error_code ec;
     std::filesystem::create_directories(path_, ec);
     if (ec)
@@ -32,6 +35,8 @@ namespace rockfill::cases
   OutputFolder::write(const std::string                         &name,
                       const std::function<void(std::ostream &)> &writer)
   {
+    if (!enabled_)
+      return;
     const std::string final_path = file(name);
     const std::string tmp_path   = final_path + ".tmp";
     {

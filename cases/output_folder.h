@@ -18,8 +18,9 @@ namespace rockfill::cases
   class OutputFolder
   {
   public:
-    /// Creates the folder (and its parents) if needed.
-    explicit OutputFolder(const std::string &path);
+    /// Creates the folder (and its parents) if needed; a disabled folder
+    /// (an MPI worker rank) creates and writes nothing.
+    explicit OutputFolder(const std::string &path, bool enabled = true);
 
     const std::string &
     path() const
@@ -50,6 +51,7 @@ namespace rockfill::cases
 
   private:
     std::string              path_;
+    bool                     enabled_;
     std::vector<std::string> written_;
   };
 

@@ -2,6 +2,8 @@
 #include "scene.h"
 
 #include "box_scene.h"
+#include "crushing_campaign.h"
+#include "crushing_scene.h"
 #include "input_error.h"
 
 #include <filesystem>
@@ -20,7 +22,7 @@ namespace rockfill::cases
   std::vector<std::string>
   scene_types()
   {
-    return {"box"};
+    return {"box", "crushing", "crushing campaign"};
   }
 
   std::unique_ptr<Scene>
@@ -28,6 +30,10 @@ namespace rockfill::cases
   {
     if (type == "box")
       return std::make_unique<BoxScene>();
+    if (type == "crushing")
+      return std::make_unique<CrushingScene>();
+    if (type == "crushing campaign")
+      return std::make_unique<CrushingCampaignScene>();
     std::string allowed;
     for (const auto &t : scene_types())
       allowed += (allowed.empty() ? "" : "|") + t;
@@ -44,8 +50,9 @@ namespace rockfill::cases
       types += (types.empty() ? "" : "|") + t;
     prm.enter_subsection("scene");
     prm.declare_entry("type", scene_types().front(), Patterns::Selection(types),
-                      "What the scene is: box = disks settling in a box and "
-                      "compressed by the top wall");
+                      "What the scene is: box = disks (or grains) settling in "
+                      "a box and compressed by the top wall; crushing = one "
+                      "single-particle crushing test between rigid platens");
     prm.declare_entry("name", "", Patterns::Anything(),
                       "Name of the run; the default output folder is "
                       "results/<name>. Empty = the scene file's name");

@@ -22,6 +22,8 @@ namespace rockfill::cases
     unsigned long seed = 1;
     bool        progress = true; ///< print progress lines
     bool        plots    = true; ///< make PNG plots
+    /// a rank > 0 of an mpirun launch: computes, writes nothing
+    bool        mpi_worker = false;
 
     /// A path from the scene, resolved against the scene file's folder.
     std::string
