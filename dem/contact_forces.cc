@@ -129,7 +129,14 @@ namespace rockfill::dem
           for (std::size_t k = 0; k < wp.member.size(); ++k)
             {
               const unsigned m = wp.member[k];
-              const V        c = closest_point_on_segment<2>(p.mx[m], wall.a, wall.b);
+              const double   sp =
+                closest_parameter_on_segment<2>(p.mx[m], wall.a, wall.b);
+              if (sp == 1.0 && wall.skip_end_vertex)
+                {
+                  wp.shear[k] = 0.0; // the next wall of the polyline has it
+                  continue;
+                }
+              const V        c = wall.a + sp * (wall.b - wall.a);
               const V        d = p.mx[m] - c;
               const double   d2 = d.squaredNorm();
               const double   r  = p.radius[m];
@@ -143,7 +150,7 @@ namespace rockfill::dem
               const V      tan(-nrm.y(), nrm.x());
               const double overlap = r - dist;
               const double a       = r - 0.5 * overlap;
-              const V      dv      = p.mv[m] - wall.velocity;
+              const V      dv      = p.mv[m] - wall.velocity_at(sp);
               const double vn      = dv.dot(nrm);
               const double vt      = dv.dot(tan) - p.mw[m] * a;
               const double mc      = std::sqrt(p.body_mass[m]);
@@ -157,6 +164,8 @@ namespace rockfill::dem
               fw -= F;
               kw += wall.kn;
               ++nw;
+              if (wall.record_contacts)
+                wall.contact_loads.push_back({p.mx[m] - a * nrm, -F, sp});
               if constexpr (diagnostics)
                 {
                   tally.sum_force += F.norm();

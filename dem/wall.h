@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <string>
+#include <vector>
 
 namespace rockfill::dem
 {
@@ -13,7 +14,8 @@ namespace rockfill::dem
   enum class WallMotion
   {
     velocity, ///< prescribed translation velocity
-    servo     ///< normal speed from a force-error servo (see Wall<2>)
+    servo,    ///< normal speed from a force-error servo (see Wall<2>)
+    external  ///< end points moved by someone else (e.g. an FE body)
   };
 
   template <int dim>
@@ -25,6 +27,14 @@ namespace rockfill::dem
    * Its active side is on the left of a->b: the unit normal
    * n = (-(b-a)_y, (b-a)_x)/|b-a| points into the domain. Members touch the
    * segment at its closest point, so the ends act as rounded corners.
+   *
+   * A wall of a polyline (an FE contact face) can give up its end vertex b
+   * (skip_end_vertex): a member whose closest point on the segment is b is
+   * then left to the next segment, which starts at b, so that a member at
+   * a joint is not counted twice.
+   *
+   * Walls moved from outside (WallMotion::external) carry one velocity per
+   * end point; the wall velocity at a contact is interpolated between them.
    *
    * Servo (PFC 5 `wall servo`, physics.md §4): the normal speed is
    * v_n = G (F_target - F_n), G = alpha/(K_c dt), with F_n the normal force
@@ -38,7 +48,9 @@ namespace rockfill::dem
   {
     std::string name;
     Vec<2>      a = Vec<2>::Zero(), b = Vec<2>::Zero(); ///< end points, m
-    Vec<2>      velocity = Vec<2>::Zero();              ///< m/s
+    Vec<2>      velocity = Vec<2>::Zero();              ///< m/s (of a)
+    Vec<2>      velocity_b = Vec<2>::Zero(); ///< of b, external motion only
+    bool        skip_end_vertex = false;     ///< b belongs to the next wall
 
     // contact law of member-wall contacts
     double kn        = 0.0; ///< N/m
@@ -58,6 +70,17 @@ namespace rockfill::dem
     double   stiffness = 0.0;            ///< summed contact kn, N/m
     unsigned n_contacts = 0;
 
+    /// One member-wall contact: where, and the force on the wall.
+    struct ContactLoad
+    {
+      Vec<2> point;   ///< contact point, m
+      Vec<2> force;   ///< force of the member on the wall, N
+      double s;       ///< position along a->b, 0..1
+    };
+    /// record each contact's load in `contact_loads` (for coupling)
+    bool                     record_contacts = false;
+    std::vector<ContactLoad> contact_loads;
+
     Vec<2> displacement = Vec<2>::Zero(); ///< since the start, m
 
     double
@@ -67,6 +90,15 @@ namespace rockfill::dem
     }
 
     /// unit normal into the active side
+    /// velocity of the wall's material point at s in [0, 1] along a->b
+    Vec<2>
+    velocity_at(const double s) const
+    {
+      return motion == WallMotion::external ?
+               Vec<2>((1.0 - s) * velocity + s * velocity_b) :
+               velocity;
+    }
+
     Vec<2>
     normal() const
     {
@@ -106,6 +138,8 @@ namespace rockfill::dem
     void
     advance(const double dt)
     {
+      if (motion == WallMotion::external)
+        return; // moved by its owner
       a += velocity * dt;
       b += velocity * dt;
       displacement += velocity * dt;
@@ -117,6 +151,7 @@ namespace rockfill::dem
       force.setZero();
       stiffness  = 0.0;
       n_contacts = 0;
+      contact_loads.clear();
     }
   };
 } // namespace rockfill::dem

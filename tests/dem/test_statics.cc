@@ -115,3 +115,45 @@ TEST_CASE("servo wall settles to the target stress on a packing",
   // no gravity, frictionless side walls: the floor carries the same load
   CHECK(sim.walls[0].stress() == Approx(1e5).epsilon(0.01));
 }
+
+TEST_CASE("a disk on the joint of a polyline wall is counted once",
+          "[statics][walls]")
+{
+  // two collinear floor segments meeting at x = 0; a disk resting exactly
+  // above the joint touches both at their shared vertex
+  for (const bool skip : {true, false})
+    {
+      Simulation<2> sim;
+      const double  r = 0.01, rho = 2500.0;
+      sim.particles.add_disk(Vec<2>(0.0, r), r, rho);
+      sim.walls.push_back(make_wall("left", {-0.1, 0}, {0.0, 0}, 1e7, 0.5));
+      sim.walls.push_back(make_wall("right", {0.0, 0}, {0.1, 0}, 1e7, 0.5));
+      sim.walls[0].skip_end_vertex = skip;
+      for (auto &w : sim.walls)
+        w.record_contacts = true;
+      sim.contact.kn = sim.contact.ks = 1e7;
+      sim.settings.gravity            = Vec<2>(0.0, -9.81);
+      sim.settings.local_damping      = 0.7;
+      sim.initialise();
+      for (int k = 0; k < 20000; ++k)
+        sim.step();
+      const double weight = sim.particles.mass[0] * 9.81;
+      const double total  = sim.walls[0].normal_force() + sim.walls[1].normal_force();
+      // either way the pair carries the weight; with the vertex skipped the
+      // contact is one, not two half-contacts of doubled stiffness
+      CHECK(total == Approx(weight).epsilon(1e-6));
+      const unsigned n = sim.walls[0].n_contacts + sim.walls[1].n_contacts;
+      CHECK(n == (skip ? 1u : 2u));
+      // the recorded contact loads sum to the wall forces
+      for (const auto &w : sim.walls)
+        {
+          Vec<2> sum = Vec<2>::Zero();
+          for (const auto &c : w.contact_loads)
+            sum += c.force;
+          CHECK((sum - w.force).norm() <= 1e-12 * weight);
+        }
+      // and the overlap is that of one contact of stiffness kn
+      const double overlap = r - sim.particles.x[0].y();
+      CHECK(overlap == Approx(skip ? weight / 1e7 : weight / 2e7).epsilon(1e-4));
+    }
+}
