@@ -84,6 +84,69 @@ namespace rockfill::dem
     };
   } // namespace
 
+  namespace
+  {
+    /// Random sequential placement: disk k gets radius next_radius(), then
+    /// trial positions, all from one generator.
+    template <typename RadiusFn>
+    Packing<2>
+    place(const unsigned n, RadiusFn &&next_radius, const double r_max,
+          const Vec<2> &lo, const Vec<2> &hi, std::mt19937_64 &rng,
+          const double gap, const unsigned max_attempts)
+    {
+      if (!(hi.x() - lo.x() > 2 * r_max && hi.y() - lo.y() > 2 * r_max))
+        throw PackingError("random packing: the region is smaller than the "
+                           "largest disk");
+      std::uniform_real_distribution<double> unit(0.0, 1.0);
+      Packing<2>                             p;
+      PlacementGrid                          grid{2.0 * r_max + gap, {}};
+      for (unsigned k = 0; k < n; ++k)
+        {
+          const double r      = next_radius();
+          bool         placed = false;
+          for (unsigned attempt = 0; attempt < max_attempts && !placed; ++attempt)
+            {
+              const Vec<2> c(lo.x() + r + (hi.x() - lo.x() - 2 * r) * unit(rng),
+                             lo.y() + r + (hi.y() - lo.y() - 2 * r) * unit(rng));
+              const long ix = grid.index(c.x()), iy = grid.index(c.y());
+              bool       free = true;
+              for (long dx = -1; dx <= 1 && free; ++dx)
+                for (long dy = -1; dy <= 1 && free; ++dy)
+                  {
+                    const auto it = grid.cells.find(grid.key(ix + dx, iy + dy));
+                    if (it == grid.cells.end())
+                      continue;
+                    for (const unsigned j : it->second)
+                      {
+                        const double reach = r + p.radii[j] + gap;
+                        if ((p.centres[j] - c).squaredNorm() < reach * reach)
+                          {
+                            free = false;
+                            break;
+                          }
+                      }
+                  }
+              if (!free)
+                continue;
+              grid.cells[grid.key(ix, iy)].push_back(p.radii.size());
+              p.centres.push_back(c);
+              p.radii.push_back(r);
+              placed = true;
+            }
+          if (!placed)
+            {
+              std::ostringstream msg;
+              msg << "random packing: disk " << k + 1 << " of " << n
+                  << " found no free place after " << max_attempts
+                  << " attempts; the region is too full for random placement "
+                     "(make it larger or use fewer disks)";
+              throw PackingError(msg.str());
+            }
+        }
+      return p;
+    }
+  } // namespace
+
   Packing<2>
   random_packing(const unsigned      n,
                  const double        r_min,
@@ -96,57 +159,32 @@ namespace rockfill::dem
   {
     if (!(r_min > 0.0) || !(r_max >= r_min))
       throw PackingError("random packing: need 0 < r_min <= r_max");
-    if (!(hi.x() - lo.x() > 2 * r_max && hi.y() - lo.y() > 2 * r_max))
-      throw PackingError("random packing: the region is smaller than the "
-                         "largest disk");
     std::mt19937_64                        rng(seed);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
-    Packing<2>                             p;
-    PlacementGrid                          grid{2.0 * r_max + gap, {}};
-    for (unsigned k = 0; k < n; ++k)
-      {
-        const double r = r_min + (r_max - r_min) * unit(rng);
-        bool         placed = false;
-        for (unsigned attempt = 0; attempt < max_attempts && !placed; ++attempt)
-          {
-            const Vec<2> c(lo.x() + r + (hi.x() - lo.x() - 2 * r) * unit(rng),
-                           lo.y() + r + (hi.y() - lo.y() - 2 * r) * unit(rng));
-            const long ix = grid.index(c.x()), iy = grid.index(c.y());
-            bool       free = true;
-            for (long dx = -1; dx <= 1 && free; ++dx)
-              for (long dy = -1; dy <= 1 && free; ++dy)
-                {
-                  const auto it = grid.cells.find(grid.key(ix + dx, iy + dy));
-                  if (it == grid.cells.end())
-                    continue;
-                  for (const unsigned j : it->second)
-                    {
-                      const double reach = r + p.radii[j] + gap;
-                      if ((p.centres[j] - c).squaredNorm() < reach * reach)
-                        {
-                          free = false;
-                          break;
-                        }
-                    }
-                }
-            if (!free)
-              continue;
-            grid.cells[grid.key(ix, iy)].push_back(p.radii.size());
-            p.centres.push_back(c);
-            p.radii.push_back(r);
-            placed = true;
-          }
-        if (!placed)
-          {
-            std::ostringstream msg;
-            msg << "random packing: disk " << k + 1 << " of " << n
-                << " found no free place after " << max_attempts
-                << " attempts; the region is too full for random placement "
-                   "(make it larger or use fewer disks)";
-            throw PackingError(msg.str());
-          }
-      }
-    return p;
+    return place(
+      n, [&]() { return r_min + (r_max - r_min) * unit(rng); }, r_max, lo, hi,
+      rng, gap, max_attempts);
+  }
+
+  Packing<2>
+  random_placement(const std::vector<double> &radii,
+                   const Vec<2>              &lo,
+                   const Vec<2>              &hi,
+                   const std::uint64_t        seed,
+                   const double               gap,
+                   const unsigned             max_attempts)
+  {
+    if (radii.empty())
+      return {};
+    for (const double r : radii)
+      if (!(r > 0.0))
+        throw PackingError("random placement: radii must be positive");
+    std::mt19937_64 rng(seed);
+    std::size_t     k = 0;
+    return place(
+      radii.size(), [&]() { return radii[k++]; },
+      *std::max_element(radii.begin(), radii.end()), lo, hi, rng, gap,
+      max_attempts);
   }
 
   double

@@ -55,6 +55,20 @@ namespace rockfill::dem
                  double          gap          = 0.0,
                  unsigned        max_attempts = 10000);
 
+  /**
+   * @brief Random sequential placement of disks with the given radii
+   * (placed in the given order; largest first places best) inside
+   * [lo, hi] without overlap (at least `gap` between surfaces).
+   * Reproducible from the seed; PackingError as random_packing().
+   */
+  Packing<2>
+  random_placement(const std::vector<double> &radii,
+                   const Vec<2>              &lo,
+                   const Vec<2>              &hi,
+                   std::uint64_t              seed,
+                   double                     gap          = 0.0,
+                   unsigned                   max_attempts = 10000);
+
   /// Largest overlap between two disks of the packing divided by the
   /// smaller radius (0 without overlap); brute force on a cell grid.
   double

@@ -50,6 +50,52 @@ namespace rockfill::dem
 
   template <int dim>
   unsigned
+  Particles<dim>::add_body_state(const V                   &xb,
+                                 const Orientation          qb,
+                                 const V                   &vb,
+                                 const Angular              wb,
+                                 const std::vector<V>      &offsets,
+                                 const std::vector<double> &radii,
+                                 const double               density)
+  {
+    // mass properties are rotation invariant: take them at q = 0, then
+    // place the body at xb with orientation qb
+    std::vector<V> centres;
+    for (const V &o : offsets)
+      centres.push_back(xb + o);
+    const unsigned b = add_body(centres, radii, density);
+    const V        shift = x[b] - xb; // ~0 for offsets about the centroid
+    x[b]                 = xb;
+    for (unsigned m = member_begin[b]; m < member_begin[b + 1]; ++m)
+      offset[m] += shift;
+    q[b] = qb;
+    v[b] = vb;
+    w[b] = wb;
+    return b;
+  }
+
+  template <int dim>
+  void
+  Particles<dim>::set_disk_radius(const unsigned b, const double r,
+                                  const double density)
+  {
+    if (n_members_of(b) != 1)
+      throw std::invalid_argument("set_disk_radius: body is not a loose disk");
+    if (!(r > 0.0))
+      throw std::invalid_argument("set_disk_radius: radius must be positive");
+    const unsigned m = member_begin[b];
+    radius[m]        = r;
+    // m = rho pi r^2 t, I = m r^2/2   (physics.md §3)
+    const double fixed = inv_mass[b] == 0.0;
+    mass[b]            = density * M_PI * r * r * thickness_2d;
+    inertia[b]         = 0.5 * mass[b] * r * r;
+    inv_mass[b]        = fixed ? 0.0 : 1.0 / mass[b];
+    inv_inertia[b]     = fixed ? 0.0 : 1.0 / inertia[b];
+    body_mass[m]       = mass[b];
+  }
+
+  template <int dim>
+  unsigned
   Particles<dim>::add_disk(const V &centre, const double r, const double rho)
   {
     return add_body({centre}, {r}, rho);

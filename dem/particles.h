@@ -43,6 +43,24 @@ namespace rockfill::dem
              double                     density,
              OverlapTreatment treatment = OverlapTreatment::plain_sum);
 
+    /**
+     * Restores a saved body: centroid x, orientation q, velocities, and
+     * its members by their body-frame offsets (about the centroid) and
+     * radii; mass and inertia are recomputed from them (plain sums).
+     */
+    unsigned
+    add_body_state(const V                   &x,
+                   Orientation                q,
+                   const V                   &v,
+                   Angular                    w,
+                   const std::vector<V>      &offsets,
+                   const std::vector<double> &radii,
+                   double                     density);
+
+    /// Changes the radius of a one-member body (mass and inertia follow).
+    void
+    set_disk_radius(unsigned b, double radius, double density);
+
     /// Adds a loose disk (a one-member body).
     unsigned
     add_disk(const V &centre, double radius, double density);

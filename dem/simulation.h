@@ -163,6 +163,14 @@ namespace rockfill::dem
       return bonds_ ? bonds_->newly_broken : none;
     }
 
+    /// Forces a neighbour-list rebuild at the next step (radii changed,
+    /// members added or removed).
+    void
+    invalidate_neighbors()
+    {
+      neighbors_.invalidate();
+    }
+
     /// Call after changing contact or wall stiffness, damping or masses:
     /// the automatic time step is recomputed from scratch (it otherwise
     /// only decreases, see update_time_step()).
