@@ -1,0 +1,49 @@
+// Aitken's dynamic relaxation factor (Irons-Tuck form) for a fixed-point
+// iteration of an interface vector, bounded.
+#pragma once
+
+#include <vector>
+
+namespace rockfill::coupling
+{
+  /**
+   * @brief The relaxation factors omega_k of a relaxed fixed-point
+   * iteration u_{k+1} = u_k + omega_k r_k, r_k = G(u_k) - u_k, chosen by
+   * Aitken's Delta^2 rule in the vector form of Irons and Tuck (Küttler &
+   * Wall 2008, physics.md §9):
+   *   omega_0 = initial,
+   *   omega_k = -omega_{k-1} r_{k-1}^T (r_k - r_{k-1}) / |r_k - r_{k-1}|^2,
+   * clamped to [min, max]. When r_k = r_{k-1} (no information, e.g. a
+   * converged or steadily drifting interface) omega_{k-1} is kept.
+   *
+   * For a linear scalar map G(u) = -a u + b the second factor is the
+   * optimal 1/(1 + a), after which the iteration lands on the fixed point.
+   */
+  class AitkenRelaxation
+  {
+  public:
+    /// @brief Factors start at @p initial and stay within [@p min, @p max].
+    AitkenRelaxation(double initial, double min, double max);
+
+    /// @brief The factor for the residual @p r (the next in the sequence).
+    double
+    next(const std::vector<double> &r);
+
+    /// @brief The factor returned by the last next() (initial before).
+    double
+    last() const
+    {
+      return omega;
+    }
+
+    /// @brief Forget the history: the next factor is the initial one.
+    void
+    reset();
+
+  private:
+    double              initial, min, max;
+    double              omega;
+    bool                have_previous = false;
+    std::vector<double> previous;
+  };
+} // namespace rockfill::coupling
