@@ -63,7 +63,6 @@ namespace rockfill::coupling
     : sim(sim)
     , parameters_(validated(parameters))
     , aitken(make_aitken(parameters))
-    , oscillation(parameters.oscillation_window)
     , self(std::make_shared<Coupler *>(this))
   {
     stats.exchange_interval = parameters_.exchange_interval;
@@ -97,9 +96,9 @@ namespace rockfill::coupling
                             "' is coupled twice");
     walls.push_back(std::make_unique<FeWall>(body, law));
     walls.back()->attach(sim);
+    oscillation.emplace_back(parameters_.oscillation_window);
     // the interface vector changed length: restart the relaxation history
     aitken.reset();
-    oscillation.reset();
     return *walls.back();
   }
 
@@ -244,15 +243,49 @@ namespace rockfill::coupling
         " x the smallest member radius " + number(r_min) +
         " m: the wall is too soft for the exchange interval (the staggered "
         "scheme amplifies the wall displacement); " + remedy);
-    if (std::isfinite(r_min) && oscillation.add(step, 1e-5 * r_min))
-      throw CouplingError(
-        "coupling: unstable exchange: growing oscillation of the wall "
-        "displacement: the facet displacement increments reversed and grew "
-        "over the last " + std::to_string(oscillation.run_length()) +
-        " exchanges (by a factor " + number(oscillation.run_growth()) +
-        ", last " + number(max_step) + " m) at exchange " +
-        std::to_string(k) + " (t = " + number(s.time()) +
-        " s): the wall is too soft for the exchange interval; " + remedy);
+    if (std::isfinite(r_min))
+      {
+        std::size_t offset = 0;
+        for (unsigned int b = 0; b < walls.size(); ++b)
+          {
+            const auto         &u = walls[b]->displacement();
+            std::vector<double> d(step.begin() + offset,
+                                  step.begin() + offset + u.size());
+            double              u_old = 0, u_new = 0;
+            for (std::size_t i = 0; i < u.size(); ++i)
+              {
+                u_old += u[i] * u[i];
+                u_new += (u[i] + d[i]) * (u[i] + d[i]);
+              }
+            offset += u.size();
+            const auto verdict =
+              oscillation[b].add(d,
+                                 1e-5 * r_min,
+                                 std::sqrt(std::max(u_old, u_new)));
+            if (verdict == OscillationDetector::Verdict::none)
+              continue;
+            const std::string what =
+              verdict == OscillationDetector::Verdict::growing ?
+                "growing oscillation of the wall displacement: the facet "
+                "displacement increments of body '" +
+                  walls[b]->name() + "' reversed and grew over the last " +
+                  std::to_string(oscillation[b].run_length()) +
+                  " exchanges (by a factor " +
+                  number(oscillation[b].run_growth()) + ")" :
+                "sustained oscillation of the wall displacement: the facets "
+                "of body '" +
+                  walls[b]->name() +
+                  "' jumped back and forth by more than half their "
+                  "displacement at each of the last " +
+                  std::to_string(oscillation[b].sustained_length()) +
+                  " exchanges (members losing and regaining contact)";
+            throw CouplingError(
+              "coupling: unstable exchange: " + what + " at exchange " +
+              std::to_string(k) + " (t = " + number(s.time()) +
+              " s): the wall is too soft for the exchange interval; " +
+              remedy);
+          }
+      }
 
     // 5. move the facets (they take effect at the next advance())
     {
@@ -277,6 +310,13 @@ namespace rockfill::coupling
     stats.last_residual_m    = residual;
     stats.last_step_m        = max_step;
     stats.max_step_m         = std::max(stats.max_step_m, max_step);
+    stats.last_wall_contacts   = 0;
+    stats.last_vertex_contacts = 0;
+    for (const auto &w : walls)
+      {
+        stats.last_wall_contacts += w->mean_contacts();
+        stats.last_vertex_contacts += w->mean_vertex_contacts();
+      }
     stats.last_fe_solve_time_s = solve_time;
     stats.total_fe_solve_time_s += solve_time;
     stats.last_exchange_time_s = seconds_since(t0);

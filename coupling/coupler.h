@@ -74,9 +74,9 @@ namespace rockfill::coupling
    * - finite loads and displacements;
    * - no facet node moves by more than `maximum facet step` x the smallest
    *   member radius in one exchange;
-   * - no growing oscillation of the facet displacement increments
-   *   (OscillationDetector, `oscillation window`, floor 1e-5 x the smallest
-   *   member radius).
+   * - no growing and no sustained large oscillation of the facet
+   *   displacement increments of any body (OscillationDetector per body,
+   *   `oscillation window`, floor 1e-5 x the smallest member radius).
    * The support-reaction balance (Σ R + Σ F_FE = 0 for the solved bodies,
    * and at DEM equilibrium Σ R balances the external load of the specimen)
    * costs a pass over the cells, so it is computed on request
@@ -101,6 +101,10 @@ namespace rockfill::coupling
       double last_residual_m = 0;
       /// largest nodal |U_{k+1} - U_k| of the last exchange and of all, m
       double last_step_m = 0, max_step_m = 0;
+      /// wall contacts per step over the last interval, all bodies, and
+      /// how many of them touch a segment at its start vertex (s = 0) on
+      /// a face joint (see FeWall::mean_vertex_contacts())
+      double last_wall_contacts = 0, last_vertex_contacts = 0;
       double last_exchange_time_s = 0, total_exchange_time_s = 0;
       double last_fe_solve_time_s = 0, total_fe_solve_time_s = 0;
     };
@@ -200,7 +204,7 @@ namespace rockfill::coupling
     const CouplingParameters             parameters_;
     std::vector<std::unique_ptr<FeWall>> walls;
     AitkenRelaxation                     aitken;
-    OscillationDetector                  oscillation;
+    std::vector<OscillationDetector>     oscillation; ///< one per body
     /// shared with the hook: null once the coupler is gone
     std::shared_ptr<Coupler *> self;
 

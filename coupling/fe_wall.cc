@@ -208,6 +208,8 @@ namespace rockfill::coupling
                 load_sum[2 * face[j] + 1] += N[j] * c.force.y();
               }
             abs_sum += c.force.norm();
+            if (c.s == 0.0 && k > 0)
+              vertex_sum += 1;
           }
         segment_sum[k] += wall.force;
         contacts_sum[k] += wall.n_contacts;
@@ -256,6 +258,8 @@ namespace rockfill::coupling
 
     // the segment profile of this interval
     last_segment_loads.resize(segments.size());
+    last_mean_contacts        = 0;
+    last_mean_vertex_contacts = vertex_sum * inv;
     for (unsigned int k = 0; k < segments.size(); ++k)
       {
         SegmentLoad &out = last_segment_loads[k];
@@ -272,14 +276,16 @@ namespace rockfill::coupling
         out.shear_stress_Pa =
           (out.force.x() * e[0] + out.force.y() * e[1]) / area;
         out.mean_n_contacts = contacts_sum[k] * inv;
+        last_mean_contacts += out.mean_n_contacts;
       }
 
     std::fill(load_sum.begin(), load_sum.end(), 0.0);
     std::fill(segment_sum.begin(), segment_sum.end(), Vec::Zero());
     std::fill(contacts_sum.begin(), contacts_sum.end(), 0.0);
     dem_sum.setZero();
-    abs_sum = 0;
-    n_steps = 0;
+    abs_sum    = 0;
+    vertex_sum = 0;
+    n_steps    = 0;
     return totals;
   }
 

@@ -341,6 +341,29 @@ namespace rockfill::coupling
       return body_.support_reactions();
     }
 
+    /// @brief Contacts per step on the facets over the last interval.
+    double
+    mean_contacts() const
+    {
+      return last_mean_contacts;
+    }
+
+    /**
+     * @brief Contacts per step over the last interval that touch a segment
+     * at its start vertex a (s = 0) where a previous segment of the chain
+     * ends. A member near a joint that touches the previous segment inside
+     * is also touched by that vertex (dem::Wall<2> leaves only end
+     * vertices to the next segment), which counts it twice; members beyond
+     * a convex joint touch the vertex alone, once. On a nearly flat face
+     * almost all of these are such double contacts: a diagnostic until the
+     * DEM skips them.
+     */
+    double
+    mean_vertex_contacts() const
+    {
+      return last_mean_vertex_contacts;
+    }
+
     /// @brief Exchanges this body took part in.
     unsigned long
     n_exchanges() const
@@ -386,11 +409,14 @@ namespace rockfill::coupling
     std::vector<double> contacts_sum;  ///< sum of contact counts
     Vec                 dem_sum = Vec::Zero();
     double              abs_sum = 0;
+    double              vertex_sum = 0; ///< contacts at s = 0 of a joint
     unsigned int        n_steps = 0;
 
     double step_compressive_force = 0, step_stiffness = 0;
 
     std::vector<SegmentLoad> last_segment_loads;
+    double                   last_mean_contacts        = 0;
+    double                   last_mean_vertex_contacts = 0;
     unsigned long            n_exchanges_ = 0;
   };
 } // namespace rockfill::coupling

@@ -1,4 +1,4 @@
-// Growing-oscillation detector of the staggered coupling.
+// Growing- and sustained-oscillation detector of the staggered coupling.
 #include <coupling/oscillation_detector.h>
 
 #include <cmath>
@@ -15,6 +15,7 @@ namespace rockfill::coupling
   OscillationDetector::reset()
   {
     run            = 0;
+    sustained_run  = 0;
     run_start_norm = 0;
     last_norm      = 0;
     previous.clear();
@@ -26,10 +27,12 @@ namespace rockfill::coupling
     return run > 0 && run_start_norm > 0 ? last_norm / run_start_norm : 1.0;
   }
 
-  bool
-  OscillationDetector::add(const std::vector<double> &d, const double floor)
+  OscillationDetector::Verdict
+  OscillationDetector::add(const std::vector<double> &d,
+                           const double               floor,
+                           const double               reference)
   {
-    double norm2 = 0, dot = 0;
+    double     norm2 = 0, dot = 0;
     const bool comparable = previous.size() == d.size();
     for (std::size_t i = 0; i < d.size(); ++i)
       {
@@ -38,11 +41,10 @@ namespace rockfill::coupling
           dot += d[i] * previous[i];
       }
     const double norm = std::sqrt(norm2);
-    // reverses (more than 120 degrees from the last increment) and grows
-    const bool reverses_and_grows = comparable && norm >= floor &&
-                                    norm > last_norm &&
-                                    dot < -0.5 * norm * last_norm;
-    if (reverses_and_grows)
+    // more than 120 degrees from the last increment, and not noise
+    const bool reverses =
+      comparable && norm >= floor && dot < -0.5 * norm * last_norm;
+    if (reverses && norm > last_norm)
       {
         if (run == 0)
           run_start_norm = last_norm;
@@ -50,8 +52,18 @@ namespace rockfill::coupling
       }
     else
       run = 0;
+    if (reverses && norm >= 0.5 * reference)
+      ++sustained_run;
+    else
+      sustained_run = 0;
     previous  = d;
     last_norm = norm;
-    return window > 0 && run >= window && run_growth() >= growth;
+    if (window == 0)
+      return Verdict::none;
+    if (run >= window && run_growth() >= growth)
+      return Verdict::growing;
+    if (sustained_run >= 2 * window)
+      return Verdict::sustained;
+    return Verdict::none;
   }
 } // namespace rockfill::coupling

@@ -107,6 +107,8 @@ TEST_CASE("packed specimen in FE walls: DEM force == FE load at every "
             << "); sum of reactions (" << balance.reactions.x() << ", "
             << balance.reactions.y() << ") N against the weight " << weight
             << " N; body imbalance " << balance.relative_imbalance
+            << "; wall contacts " << st.last_wall_contacts << " of which "
+            << st.last_vertex_contacts << " at a joint's start vertex"
             << "; FE solve time " << st.total_fe_solve_time_s
             << " s of " << st.total_exchange_time_s << " s in exchanges\n";
   REQUIRE(ratio < 1e-4);
