@@ -35,15 +35,23 @@ namespace rockfill::coupling
       {
         // omega_k = -omega_{k-1} r_{k-1}.(r_k - r_{k-1}) / |r_k - r_{k-1}|^2
         // (Küttler & Wall 2008; physics.md §9)
-        double num = 0, den = 0;
+        double num = 0, den = 0, rr = 0, pp = 0, rp = 0;
         for (std::size_t i = 0; i < r.size(); ++i)
           {
             const double dr = r[i] - previous[i];
             num += previous[i] * dr;
             den += dr * dr;
+            rr += r[i] * r[i];
+            pp += previous[i] * previous[i];
+            rp += r[i] * previous[i];
           }
-        if (den > 0)
-          omega = std::clamp(-omega * num / den, min, max);
+        // Guards (see the class documentation): the secant is used only
+        // when r_k is (anti)parallel to r_{k-1}, |cos| >= 1/2, and gives a
+        // positive factor.
+        const bool aligned = rp * rp >= 0.25 * rr * pp && rr > 0 && pp > 0;
+        const double raw = den > 0 ? -omega * num / den : -1.0;
+        if (aligned && raw > 0)
+          omega = std::clamp(raw, min, max);
       }
     previous      = r;
     have_previous = true;

@@ -13,8 +13,12 @@ namespace rockfill::coupling
    * Wall 2008, physics.md §9):
    *   omega_0 = initial,
    *   omega_k = -omega_{k-1} r_{k-1}^T (r_k - r_{k-1}) / |r_k - r_{k-1}|^2,
-   * clamped to [min, max]. When r_k = r_{k-1} (no information, e.g. a
-   * converged or steadily drifting interface) omega_{k-1} is kept.
+   * clamped to [min, max]. Drift guard: when the raw factor is not
+   * positive (r_k grew along r_{k-1}, which a stationary relaxed map of a
+   * wall against a bed of positive stiffness cannot do: the loads drifted
+   * between the exchanges, as while the DEM keeps loading) or r_k =
+   * r_{k-1}, omega_{k-1} is kept; without the guard a steady loading drives
+   * omega to its lower bound and the wall lags behind its loads.
    *
    * For a linear scalar map G(u) = -a u + b the second factor is the
    * optimal 1/(1 + a), after which the iteration lands on the fixed point.

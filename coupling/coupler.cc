@@ -182,13 +182,17 @@ namespace rockfill::coupling
 
     // 3. residual of the interface vector and the relaxation factor
     std::vector<double> r;
-    double              residual = 0;
+    double              residual = 0, r2 = 0, u2 = 0;
     for (const auto &w : walls)
       {
         const auto &u_fe = w->fe_displacement();
         const auto &u    = w->displacement();
         for (std::size_t i = 0; i < u.size(); ++i)
-          r.push_back(u_fe[i] - u[i]);
+          {
+            r.push_back(u_fe[i] - u[i]);
+            r2 += r.back() * r.back();
+            u2 += u_fe[i] * u_fe[i];
+          }
         for (std::size_t i = 0; i + 1 < u.size(); i += 2)
           residual = std::max(residual,
                               std::hypot(u_fe[i] - u[i], u_fe[i + 1] - u[i + 1]));
@@ -308,6 +312,8 @@ namespace rockfill::coupling
     stats.last_force_mismatch    = mismatch;
     stats.max_force_mismatch = std::max(stats.max_force_mismatch, mismatch);
     stats.last_residual_m    = residual;
+    stats.last_relative_residual =
+      u2 > 0 ? std::sqrt(r2 / u2) : (r2 > 0 ? 1.0 : 0.0);
     stats.last_step_m        = max_step;
     stats.max_step_m         = std::max(stats.max_step_m, max_step);
     stats.last_wall_contacts   = 0;

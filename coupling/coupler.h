@@ -99,6 +99,10 @@ namespace rockfill::coupling
       double last_force_mismatch = 0, max_force_mismatch = 0;
       /// largest nodal |U~ - U| of the last exchange, m
       double last_residual_m = 0;
+      /// |U~ - U| / |U~| (2-norms over all bodies) of the last exchange:
+      /// how far the facets are from the FE solution of their loads (0
+      /// when the exchange has converged; use it in a stage-end criterion)
+      double last_relative_residual = 0;
       /// largest nodal |U_{k+1} - U_k| of the last exchange and of all, m
       double last_step_m = 0, max_step_m = 0;
       /// wall contacts per step over the last interval, all bodies, and

@@ -30,17 +30,17 @@ TEST_CASE("aitken: on a linear scalar map the second factor is 1/(1+a) "
   CHECK(aitken.last() == w1);
 }
 
-TEST_CASE("aitken: vector residuals, the bounds, and no update without "
-          "information",
+TEST_CASE("aitken: vector residuals, the bounds, and the drift and shape "
+          "guards",
           "[aitken]")
 {
-  // r0 = (1, 2), r1 = (-1, 1): r0.(r1 - r0) = 1(-2) + 2(-1) = -4,
-  // |r1 - r0|^2 = 4 + 1 = 5: omega_1 = -omega_0 (-4/5) = 0.4 for
-  // omega_0 = 0.5.
+  // r0 = (1, 2), r1 = (-1, -1) (cos^2 = 9/10): r0.(r1 - r0) = 1(-2) +
+  // 2(-3) = -8, |r1 - r0|^2 = 4 + 9 = 13: omega_1 = -omega_0 (-8/13) =
+  // 4/13 for omega_0 = 0.5.
   {
     AitkenRelaxation aitken(0.5, 0.01, 1.0);
     aitken.next({1.0, 2.0});
-    CHECK(aitken.next({-1.0, 1.0}) == Approx(0.4).epsilon(1e-15));
+    CHECK(aitken.next({-1.0, -1.0}) == Approx(4.0 / 13.0).epsilon(1e-15));
   }
   // a = 0.1: the unbounded factor 1/1.1 is clamped to the maximum 0.5
   {
@@ -65,6 +65,26 @@ TEST_CASE("aitken: vector residuals, the bounds, and no update without "
     CHECK(aitken.next({1.0, -2.0}) == 0.5);
     aitken.reset();
     CHECK(aitken.next({7.0, 7.0}) == 0.5);
+  }
+  // drift guard: r1 = 1.2 r0 (grew along itself) gives the raw factor
+  // -0.5 * 1 * 0.2 / 0.04 = -2.5 < 0: kept
+  {
+    AitkenRelaxation aitken(0.5, 0.01, 1.0);
+    aitken.next({1.0, 0.0});
+    CHECK(aitken.next({1.2, 0.0}) == 0.5);
+  }
+  // shape guard: r1 orthogonal to r0 (|cos| < 1/2) would halve omega
+  // (raw -0.5 * (-1)/2 = 0.25); it carries no secant information: kept
+  {
+    AitkenRelaxation aitken(0.5, 0.01, 1.0);
+    aitken.next({1.0, 0.0});
+    CHECK(aitken.next({0.0, 1.0}) == 0.5);
+    // at 60 degrees (|cos| = 1/2) it is used: r0 = (1, 0), r1 = (1/2, s),
+    // s = sqrt(3)/2: r0.(r1 - r0) = -1/2, |r1 - r0|^2 = 1/4 + 3/4 = 1,
+    // omega = 0.5 * 0.5 = 0.25
+    AitkenRelaxation at60(0.5, 0.01, 1.0);
+    at60.next({1.0, 0.0});
+    CHECK(at60.next({0.5, std::sqrt(3.0) / 2}) == Approx(0.25).epsilon(1e-12));
   }
   CHECK_THROWS_AS(AitkenRelaxation(0.5, 0.6, 1.0), std::invalid_argument);
 }
