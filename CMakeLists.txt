@@ -11,6 +11,7 @@ endif()
 
 option(ROCKFILL_NATIVE "Optimise for the build machine (-march=native)" ON)
 option(ROCKFILL_TESTS "Build the Catch2 test suite" ON)
+option(ROCKFILL_WITH_COUPLING "Build coupling/ (needed by the coupled scenes)" ON)
 
 # Warnings are part of the contract: -Wall -Wextra clean.
 add_compile_options(-Wall -Wextra)
@@ -50,7 +51,9 @@ endif()
 
 add_subdirectory(dem)
 add_subdirectory(fem)
-add_subdirectory(coupling)
+if(ROCKFILL_WITH_COUPLING)
+  add_subdirectory(coupling)
+endif()
 add_subdirectory(cases)
 
 if(ROCKFILL_TESTS)

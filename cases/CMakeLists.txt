@@ -7,12 +7,15 @@ add_library(rockfill_cases STATIC
   crushing_test.cc
   dem_parameters.cc
   grain_parameters.cc
+  humidity.cc
   json.cc
+  oedometer_scene.cc
   output_folder.cc
   plot.cc
   progress.cc
   scene.cc
   scene_file.cc
+  specimen.cc
   weibull.cc
   weibull_command.cc
 )

@@ -34,4 +34,13 @@ namespace rockfill::cases
    */
   bool
   make_plot(OutputFolder &folder, const PlotSpec &spec, std::string &message);
+
+  /**
+   * @brief A plot from gnuplot commands of one's own (after the terminal,
+   * output and datafile settings), e.g. force chains drawn with
+   * `with vectors nohead lw variable`. Same contract as make_plot().
+   */
+  bool
+  make_custom_plot(OutputFolder &folder, const std::string &png,
+                   const std::string &commands, std::string &message);
 } // namespace rockfill::cases

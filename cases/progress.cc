@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
 
 namespace rockfill::cases
@@ -41,10 +42,16 @@ namespace rockfill::cases
     , tty_(isatty(STDERR_FILENO) != 0)
     , start_(Clock::now())
     , last_print_(start_)
-  {}
+  {
+    // in a log (not a terminal) a line every 10 s, or every
+    // ROCKFILL_PROGRESS_INTERVAL seconds
+    if (const char *v = std::getenv("ROCKFILL_PROGRESS_INTERVAL"))
+      log_interval_ = std::max(0.05, std::atof(v));
+  }
 
   void
-  Progress::update(const double sim_time, const unsigned long steps)
+  Progress::update(const double sim_time, const unsigned long steps,
+                   const std::function<std::string()> &status)
   {
     if (start_time_ < 0)
       start_time_ = sim_time;
@@ -56,7 +63,7 @@ namespace rockfill::cases
     if (since < (tty_ ? 1.0 : log_interval_))
       return;
     last_print_ = now;
-    print(sim_time, steps, false, "");
+    print(sim_time, steps, false, "", status ? status() : std::string());
   }
 
   void
@@ -69,7 +76,8 @@ namespace rockfill::cases
 
   void
   Progress::print(const double sim_time, const unsigned long steps,
-                  const bool final_line, const std::string &outcome)
+                  const bool final_line, const std::string &outcome,
+                  const std::string &status)
   {
     const double wall =
       std::chrono::duration<double>(Clock::now() - start_).count();
@@ -82,7 +90,7 @@ namespace rockfill::cases
       done = std::max(done, static_cast<double>(steps) / max_steps_);
     const double eta = done > 0 ? wall * (1.0 - done) / done :
                                   std::numeric_limits<double>::infinity();
-    char line[256];
+    char line[512];
     if (final_line)
       std::snprintf(line, sizeof line,
                     "[%s] t = %.6g s, %lu steps, %.3g steps/s, %s wall: %s",
@@ -90,9 +98,10 @@ namespace rockfill::cases
                     clock_text(wall).c_str(), outcome.c_str());
     else
       std::snprintf(line, sizeof line,
-                    "[%s] t = %.6g s, %lu steps, %.3g steps/s, ETA %s%s",
+                    "[%s] t = %.6g s, %lu steps, %.3g steps/s, ETA %s%s%s%s",
                     stage_.c_str(), sim_time, steps, rate,
-                    may_end_early_ ? "at most " : "", clock_text(eta).c_str());
+                    may_end_early_ ? "at most " : "", clock_text(eta).c_str(),
+                    status.empty() ? "" : "; ", status.c_str());
     if (tty_)
       std::fprintf(stderr, "\r%-100s%s", line, final_line ? "\n" : "");
     else

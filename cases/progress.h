@@ -3,6 +3,7 @@
 #pragma once
 
 #include <chrono>
+#include <functional>
 #include <string>
 
 namespace rockfill::cases
@@ -24,8 +25,10 @@ namespace rockfill::cases
              bool        enabled);
 
     /// Cheap to call every step: looks at the clock every 64 calls.
+    /// `status`, if given, adds the stage's own figures to the line.
     void
-    update(double sim_time, unsigned long steps_in_stage);
+    update(double sim_time, unsigned long steps_in_stage,
+           const std::function<std::string()> &status = {});
 
     /// Ends the line (terminal) and prints the stage's final figures.
     void
@@ -35,7 +38,7 @@ namespace rockfill::cases
   private:
     void
     print(double sim_time, unsigned long steps, bool final_line,
-          const std::string &outcome);
+          const std::string &outcome, const std::string &status = "");
 
     using Clock = std::chrono::steady_clock;
     std::string       stage_;

@@ -4,6 +4,7 @@
 #include "box_scene.h"
 #include "crushing_campaign.h"
 #include "crushing_scene.h"
+#include "oedometer_scene.h"
 #include "input_error.h"
 
 #include <filesystem>
@@ -22,7 +23,7 @@ namespace rockfill::cases
   std::vector<std::string>
   scene_types()
   {
-    return {"box", "crushing", "crushing campaign"};
+    return {"box", "crushing", "crushing campaign", "oedometer"};
   }
 
   std::unique_ptr<Scene>
@@ -34,6 +35,8 @@ namespace rockfill::cases
       return std::make_unique<CrushingScene>();
     if (type == "crushing campaign")
       return std::make_unique<CrushingCampaignScene>();
+    if (type == "oedometer")
+      return std::make_unique<OedometerScene>();
     std::string allowed;
     for (const auto &t : scene_types())
       allowed += (allowed.empty() ? "" : "|") + t;

@@ -8,6 +8,7 @@
 #include <dem/simulation.h>
 
 #include <chrono>
+#include <functional>
 #include <string>
 
 namespace rockfill::cases
@@ -63,7 +64,8 @@ namespace rockfill::cases
             WantsRecord         &&wants_record,
             Record              &&record,
             const bool            progress,
-            const bool            may_end_early = true)
+            const bool            may_end_early = true,
+            const std::function<std::string()> &status = {})
   {
     using Clock = std::chrono::steady_clock;
     StageOutcome out;
@@ -100,7 +102,7 @@ namespace rockfill::cases
             out.end_reason    = criterion_text;
             break;
           }
-        bar.update(sim.time(), out.steps);
+        bar.update(sim.time(), out.steps, status);
       }
     out.end_time     = sim.time();
     out.wall_seconds =

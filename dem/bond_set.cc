@@ -114,6 +114,12 @@ namespace rockfill::dem
         p.mtorque[ia] += -aa * l.fs - l.m;
         if (diagnostics)
           {
+            const double f = F.norm();
+            if (f > 0.0)
+              {
+                t.sum_force += f;
+                ++t.n_loaded;
+              }
             // E = Fn^2/(2 kn A) + Fs^2/(2 ks A) + M^2/(2 kn I)
             const BondSection2D &s = section[k];
             t.elastic_energy += 0.5 * l.fn * l.fn / (kn[k] * s.area) +

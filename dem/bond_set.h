@@ -24,6 +24,8 @@ namespace rockfill::dem
     unsigned long n_broken_now     = 0;   ///< bonds broken in this step
     double        max_stress_ratio = 0.0; ///< max over intact bonds
     double        elastic_energy   = 0.0; ///< J (only with diagnostics)
+    double        sum_force        = 0.0; ///< sum of |F| of intact bonds
+    unsigned long n_loaded         = 0;   ///< intact bonds with a load
   };
 
   template <int dim>
@@ -60,6 +62,17 @@ namespace rockfill::dem
     n_broken() const
     {
       return n_broken_;
+    }
+
+    /// Restores a saved state of bond k (loading a specimen).
+    void
+    restore(const unsigned k, const BondLoad2D &l, const BondState st)
+    {
+      load[k]  = l;
+      fresh[k] = 0;
+      if (state[k] == BondState::intact && st != BondState::intact)
+        ++n_broken_;
+      state[k] = st;
     }
 
     /// Sets stiffness and strength of every intact bond (the section is

@@ -44,7 +44,7 @@ namespace rockfill::dem
       const double cn0 = 2.0 * law.damping_n * std::sqrt(kn);
       const double cs0 = 2.0 * law.damping_s * std::sqrt(ks);
 
-      unsigned long n_contacts = 0;
+      unsigned long n_contacts = 0, n_loaded = 0;
       double        sum_force = 0.0, energy = 0.0;
       for (unsigned i = 0; i < n; ++i)
         {
@@ -92,7 +92,11 @@ namespace rockfill::dem
               ++n_contacts;
               if constexpr (diagnostics)
                 {
-                  sum_force += F.norm();
+                  if (overlap > 1e-9 * std::min(ri, rad[j]))
+                    {
+                      sum_force += F.norm();
+                      ++n_loaded;
+                    }
                   energy += linear_contact_energy(overlap, sh[k], kn, ks);
                 }
             }
@@ -100,6 +104,7 @@ namespace rockfill::dem
           mt[i] += ti;
         }
       tally.n_contacts += n_contacts;
+      tally.n_loaded += n_loaded;
       tally.sum_force += sum_force;
       tally.elastic_energy += energy;
     }
@@ -169,6 +174,7 @@ namespace rockfill::dem
               if constexpr (diagnostics)
                 {
                   tally.sum_force += F.norm();
+                  ++tally.n_loaded;
                   tally.elastic_energy +=
                     linear_contact_energy(overlap, wp.shear[k], wall.kn, wall.ks);
                 }

@@ -16,7 +16,11 @@ namespace rockfill::dem
   {
     unsigned long n_contacts      = 0;   ///< touching member pairs
     unsigned long n_wall_contacts = 0;   ///< touching member-wall pairs
-    double        sum_force       = 0.0; ///< sum of |F| over contacts, N
+    /// sum of |F| over load-carrying contacts (overlap above 1e-9 of the
+    /// smaller radius: pairs that merely touch, like the members of two
+    /// clumps of a grain, do not dilute the mean), N (diagnostics only)
+    double        sum_force       = 0.0;
+    unsigned long n_loaded        = 0; ///< the contacts in sum_force
     double        elastic_energy  = 0.0; ///< J (only with diagnostics)
   };
 

@@ -6,6 +6,8 @@
 #include <limits>
 #include <sstream>
 
+#include "geometry.h"
+
 namespace rockfill::dem
 {
   namespace
@@ -94,6 +96,68 @@ namespace rockfill::dem
 
   template <int dim>
   void
+  Simulation<dim>::check_watchdog() const
+  {
+    std::ostringstream msg;
+    msg.precision(4);
+    const auto &p = particles;
+    for (unsigned b = 0; b < p.n_bodies(); ++b)
+      if (!p.x[b].allFinite() || !p.v[b].allFinite() || !std::isfinite(p.w[b]))
+        {
+          msg << "body " << b << " has a non-finite position or velocity at step "
+              << n_steps_ << " (t = " << time_ << " s): the integration is unstable; "
+              << "time step " << dt_ << " s, critical " << critical_.dt
+              << " s; use a smaller time step or safety factor";
+          throw SimulationError(msg.str());
+        }
+    const bool box = (watchdog.lo.array() < watchdog.hi.array()).all();
+    if (box)
+      for (unsigned m = 0; m < p.n_members(); ++m)
+        if ((p.mx[m].array() < watchdog.lo.array()).any() ||
+            (p.mx[m].array() > watchdog.hi.array()).any())
+          {
+            msg << "member " << m << " (body " << p.body[m] << ") left the domain at step "
+                << n_steps_ << " (t = " << time_ << " s): position (" << p.mx[m].transpose()
+                << ") m, velocity (" << p.mv[m].transpose() << ") m/s; it was pushed "
+                << "through a wall or ejected by an overlap: make the walls stiffer "
+                << "(wall kn against contact kn), the time step smaller, or the loading slower";
+            throw SimulationError(msg.str());
+          }
+    // overlaps beyond the allowed fraction of the smaller radius
+    for (unsigned i = 0; i < p.n_members(); ++i)
+      for (unsigned k = neighbors_.row_begin[i]; k < neighbors_.row_begin[i + 1]; ++k)
+        {
+          const unsigned j  = neighbors_.partner[k];
+          const double   ov = p.radius[i] + p.radius[j] - (p.mx[j] - p.mx[i]).norm();
+          const double   rm = std::min(p.radius[i], p.radius[j]);
+          if (ov > watchdog.max_overlap * rm)
+            {
+              msg << "members " << i << " and " << j << " overlap by " << ov / rm
+                  << " of the smaller radius at step " << n_steps_ << " (t = " << time_
+                  << " s; allowed " << watchdog.max_overlap << "): the contact "
+                  << "stiffness is too low for the load, or the loading too fast";
+              throw SimulationError(msg.str());
+            }
+        }
+    for (std::size_t w = 0; w < walls.size() && w < neighbors_.wall_pairs.size(); ++w)
+      for (const unsigned m : neighbors_.wall_pairs[w].member)
+        {
+          const Vec<dim> c = closest_point_on_segment(p.mx[m], walls[w].a, walls[w].b);
+          const double   ov = p.radius[m] - (p.mx[m] - c).norm();
+          if (ov > watchdog.max_overlap * p.radius[m])
+            {
+              msg << "member " << m << " overlaps wall '" << walls[w].name << "' by "
+                  << ov / p.radius[m] << " of its radius at step " << n_steps_
+                  << " (t = " << time_ << " s; allowed " << watchdog.max_overlap
+                  << "): the wall is too soft for the load (wall kn " << walls[w].kn
+                  << " N/m) or the loading too fast";
+              throw SimulationError(msg.str());
+            }
+        }
+  }
+
+  template <int dim>
+  void
   Simulation<dim>::rebuild()
   {
     neighbors_.build(particles, walls);
@@ -144,10 +208,12 @@ namespace rockfill::dem
 
     t0 = Clock::now();
     for (auto &w : walls)
-      {
-        w.update_servo(dt_);
-        w.advance(dt_);
-      }
+      w.update_servo(dt_);
+    for (auto &w : walls)
+      if (w.follows >= 0 && w.follows < static_cast<int>(walls.size()))
+        w.velocity = w.follow_factor * walls[w.follows].velocity;
+    for (auto &w : walls)
+      w.advance(dt_);
     if (diag)
       {
         diagnostics_.time           = time_;
@@ -157,14 +223,16 @@ namespace rockfill::dem
           last_tally_.elastic_energy + bond_tally.elastic_energy;
         diagnostics_.max_bond_stress_ratio = bond_tally.max_stress_ratio;
         diagnostics_.gravity_energy = it.gravity_energy;
-        const unsigned long nc =
-          last_tally_.n_contacts + last_tally_.n_wall_contacts;
+        // PFC's ratio: mean unbalanced force over the mean force of the
+        // load-carrying interactions (contacts and intact bonds)
+        const unsigned long nc  = last_tally_.n_loaded + bond_tally.n_loaded;
+        const double        sum = last_tally_.sum_force + bond_tally.sum_force;
         diagnostics_.n_contacts      = last_tally_.n_contacts;
         diagnostics_.n_wall_contacts = last_tally_.n_wall_contacts;
         const double mean_unbalanced =
           it.n_free > 0 ? it.sum_unbalanced / it.n_free : 0.0;
         diagnostics_.unbalanced_ratio =
-          nc > 0 ? mean_unbalanced / (last_tally_.sum_force / nc) :
+          nc > 0 && sum > 0 ? mean_unbalanced / (sum / nc) :
                    (mean_unbalanced > 0.0 ?
                       std::numeric_limits<double>::infinity() :
                       0.0);
@@ -173,6 +241,9 @@ namespace rockfill::dem
     dt_prev_ = dt_;
     time_ += dt_;
     ++n_steps_;
+    if (watchdog.enabled && watchdog.interval > 0 &&
+        n_steps_ % watchdog.interval == 0)
+      check_watchdog();
     for (auto &h : end_of_step_hooks)
       h(*this);
     profile_.seconds[StepProfile::walls_and_hooks] += seconds_since(t0);

@@ -39,6 +39,24 @@ namespace rockfill::dem
     double   safety_factor = 0.8;
   };
 
+  /**
+   * @brief The watchdog of the time loop: every `interval` steps it checks
+   * that positions and velocities are finite, that no member left the
+   * domain box [lo, hi] (if one is set, lo < hi), and that no overlap
+   * (member-member or member-wall) exceeds max_overlap x the smaller
+   * radius; on a violation the run stops with a SimulationError naming
+   * the cause, where, when, and the remedy.
+   */
+  template <int dim>
+  struct Watchdog
+  {
+    bool     enabled     = true;
+    unsigned interval    = 100;
+    Vec<dim> lo          = Vec<dim>::Zero();
+    Vec<dim> hi          = Vec<dim>::Zero();
+    double   max_overlap = 0.5;
+  };
+
   /// Whole-model quantities of the last step that computed diagnostics.
   struct Diagnostics
   {
@@ -47,7 +65,8 @@ namespace rockfill::dem
     double        kinetic_energy  = 0.0; ///< J
     double        elastic_energy  = 0.0; ///< J, contacts and bonds
     double        gravity_energy  = 0.0; ///< J, -sum m g.x
-    /// mean |F + m g| over bodies / mean |F| over contacts (PFC ratio)
+    /// mean |F + m g| over free bodies / mean |F| over the load-carrying
+    /// contacts and intact bonds (PFC's unbalanced-force ratio)
     double        unbalanced_ratio = 0.0;
     unsigned long n_contacts      = 0; ///< touching member pairs
     unsigned long n_wall_contacts = 0;
@@ -109,6 +128,7 @@ namespace rockfill::dem
     std::vector<Wall<dim>>  walls;
     LinearContact           contact; ///< member-member contact law
     SimulationSettings<dim> settings;
+    Watchdog<dim>           watchdog;
     std::vector<Hook>       post_force_hooks, end_of_step_hooks;
 
     /**
@@ -222,6 +242,8 @@ namespace rockfill::dem
     }
 
   private:
+    void
+    check_watchdog() const;
     void
     rebuild();
     void

@@ -61,6 +61,11 @@ namespace rockfill::dem
 
     // motion
     WallMotion motion        = WallMotion::velocity;
+    /// >= 0: this wall moves at follow_factor x the velocity of wall
+    /// `follows` (set after the servos; e.g. a bottom platen mirroring the
+    /// servo-controlled top one with factor -1)
+    int        follows       = -1;
+    double     follow_factor = -1.0;
     double     target_stress = 0.0;  ///< servo: target normal stress, Pa
     double     gain_factor   = 0.5;  ///< servo: alpha
     double     max_speed     = 0.01; ///< servo: speed cap, m/s
