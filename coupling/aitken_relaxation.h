@@ -13,12 +13,18 @@ namespace rockfill::coupling
    * Wall 2008, physics.md §9):
    *   omega_0 = initial,
    *   omega_k = -omega_{k-1} r_{k-1}^T (r_k - r_{k-1}) / |r_k - r_{k-1}|^2,
-   * clamped to [min, max]. Drift guard: when the raw factor is not
-   * positive (r_k grew along r_{k-1}, which a stationary relaxed map of a
-   * wall against a bed of positive stiffness cannot do: the loads drifted
-   * between the exchanges, as while the DEM keeps loading) or r_k =
-   * r_{k-1}, omega_{k-1} is kept; without the guard a steady loading drives
-   * omega to its lower bound and the wall lags behind its loads.
+   * clamped to [min, max], with two guards for its use across the
+   * exchanges of a running DEM, where the map changes between exchanges:
+   * - drift: a stationary relaxed map of a wall against a bed of positive
+   *   stiffness a >= 0 has r_k = (1 - omega (1 + a)) r_{k-1}, which never
+   *   grows along itself, and a positive raw factor; a raw factor <= 0
+   *   (r_k grew along r_{k-1}: the loads drifted, as while the DEM keeps
+   *   loading) or r_k = r_{k-1} keeps omega_{k-1};
+   * - shape: when r_k is far from (anti)parallel to r_{k-1}
+   *   (|cos| < 1/2: the loads changed shape, members came and went) the
+   *   secant describes no mode of the map, and omega_{k-1} is kept.
+   * Without them a steady loading drives omega to its lower bound (each
+   * orthogonal pair of residuals halves it) and the wall lags its loads.
    *
    * For a linear scalar map G(u) = -a u + b the second factor is the
    * optimal 1/(1 + a), after which the iteration lands on the fixed point.

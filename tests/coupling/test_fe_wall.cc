@@ -362,3 +362,36 @@ TEST_CASE("fe wall: walls reordered behind the adapter are refused",
   sim.walls.erase(sim.walls.begin());
   CHECK_THROWS_AS(wall.record_step(sim), CouplingError);
 }
+
+// Pending a change in dem/ (see the coupling report): a member that touches
+// a segment inside, near the start vertex of the next segment of the chain,
+// is also touched by that vertex and counted twice. Hidden until dem::Wall
+// can leave such a vertex contact to the previous segment; then unhide it.
+TEST_CASE("fe wall: a member near a joint of a flat face is one contact",
+          "[.pending_dem_joint]")
+{
+  const unsigned int  degree = GENERATE(1u, 2u);
+  fem::ElasticBody<2> body(floor_block(degree), MPI_COMM_WORLD);
+  body.setup();
+  dem::Simulation<2> sim;
+  const double       r = 0.005, kn = 1e7, delta = 1e-5;
+  // 0.1 mm before the joint at x = 0.04 (a vertex for Q1 and Q2), within
+  // sqrt(2 r delta) = 0.32 mm of it: the vertex is inside the disk too
+  add_fixed_disk(sim, 0.04 - 1e-4, r, delta);
+  sim.contact = law(kn, kn, 0.5);
+  FeWall wall(body, law(kn, kn, 0.5));
+  wall.attach(sim);
+  sim.post_force_hooks.push_back(
+    [&](dem::Simulation<2> &s) { wall.record_step(s); });
+  sim.initialise();
+  sim.step();
+  unsigned int n = 0;
+  Vec2         F = Vec2::Zero();
+  for (const unsigned int w : wall.wall_indices())
+    {
+      n += sim.walls[w].n_contacts;
+      F += sim.walls[w].force;
+    }
+  CHECK(n == 1);
+  CHECK(-F.y() == Approx(kn * delta).epsilon(1e-12));
+}
