@@ -9,10 +9,10 @@ namespace rockfill::coupling
   AitkenRelaxation::AitkenRelaxation(const double initial,
                                      const double min,
                                      const double max)
-    : initial(initial)
-    , min(min)
-    , max(max)
-    , omega(initial)
+      : initial(initial)
+      , min(min)
+      , max(max)
+      , omega(initial)
   {
     if (!(min > 0 && min <= initial && initial <= max))
       throw std::invalid_argument(
@@ -48,8 +48,8 @@ namespace rockfill::coupling
         // Guards (see the class documentation): the secant is used only
         // when r_k is (anti)parallel to r_{k-1}, |cos| >= 1/2, and gives a
         // positive factor.
-        const bool aligned = rp * rp >= 0.25 * rr * pp && rr > 0 && pp > 0;
-        const double raw = den > 0 ? -omega * num / den : -1.0;
+        const bool   aligned = rp * rp >= 0.25 * rr * pp && rr > 0 && pp > 0;
+        const double raw     = den > 0 ? -omega * num / den : -1.0;
         if (aligned && raw > 0)
           omega = std::clamp(raw, min, max);
       }

@@ -60,13 +60,14 @@ namespace rockfill::coupling
 
   Coupler::Coupler(dem::Simulation<2>       &sim,
                    const CouplingParameters &parameters)
-    : sim(sim)
-    , parameters_(validated(parameters))
-    , aitken(make_aitken(parameters))
-    , self(std::make_shared<Coupler *>(this))
+      : sim(sim)
+      , parameters_(validated(parameters))
+      , aitken(make_aitken(parameters))
+      , self(std::make_shared<Coupler *>(this))
   {
     stats.exchange_interval = parameters_.exchange_interval;
-    stats.relaxation = CouplingParameters::relaxation_name(parameters_.relaxation);
+    stats.relaxation =
+      CouplingParameters::relaxation_name(parameters_.relaxation);
     const double omega0 =
       parameters_.relaxation == CouplingParameters::Relaxation::none ?
         1.0 :
@@ -147,26 +148,28 @@ namespace rockfill::coupling
   void
   Coupler::exchange(dem::Simulation<2> &s)
   {
-    const auto   t0 = Clock::now();
-    const auto   k  = stats.n_exchanges + 1; // this exchange
+    const auto   t0        = Clock::now();
+    const auto   k         = stats.n_exchanges + 1; // this exchange
     const double tolerance = 1e-12;
 
     // 1. mean loads of the interval -> consistent FE loads; F_DEM == F_FE
     double mismatch = 0;
     for (auto &w : walls)
       {
-        const FeWall::LoadTotals t = w->apply_mean_loads();
-        const double diff = (t.dem_force - t.fe_force).norm();
-        const double rel  = t.load_scale > 0 ? diff / t.load_scale :
-                                               (diff > 0 ? 1.0 : 0.0);
+        const FeWall::LoadTotals t    = w->apply_mean_loads();
+        const double             diff = (t.dem_force - t.fe_force).norm();
+        const double             rel =
+          t.load_scale > 0 ? diff / t.load_scale : (diff > 0 ? 1.0 : 0.0);
         mismatch = std::max(mismatch, rel);
         if (!(rel <= tolerance))
           throw CouplingError(
-            "coupling: at exchange " + std::to_string(k) + " the FE load on "
-            "body '" + w->name() + "' totals " + vec_string(t.fe_force) +
+            "coupling: at exchange " + std::to_string(k) +
+            " the FE load on "
+            "body '" +
+            w->name() + "' totals " + vec_string(t.fe_force) +
             " but the DEM force on its facets totals " +
-            vec_string(t.dem_force) + " (relative difference " +
-            number(rel) + " > 1e-12): a contact load was lost on the way "
+            vec_string(t.dem_force) + " (relative difference " + number(rel) +
+            " > 1e-12): a contact load was lost on the way "
             "(walls changed behind the coupler, or a load point outside the "
             "contact face); couple the body before its walls are touched and "
             "do not modify the coupled segments");
@@ -194,8 +197,9 @@ namespace rockfill::coupling
             u2 += u_fe[i] * u_fe[i];
           }
         for (std::size_t i = 0; i + 1 < u.size(); i += 2)
-          residual = std::max(residual,
-                              std::hypot(u_fe[i] - u[i], u_fe[i + 1] - u[i + 1]));
+          residual =
+            std::max(residual,
+                     std::hypot(u_fe[i] - u[i], u_fe[i + 1] - u[i + 1]));
       }
     double omega = 1.0;
     switch (parameters_.relaxation)
@@ -237,16 +241,18 @@ namespace rockfill::coupling
           offset += n;
         }
     }
-    if (std::isfinite(r_min) &&
-        max_step > parameters_.max_facet_step * r_min)
+    if (std::isfinite(r_min) && max_step > parameters_.max_facet_step * r_min)
       throw CouplingError(
         "coupling: unstable exchange: at exchange " + std::to_string(k) +
         " (t = " + number(s.time()) + " s) a facet node of body '" + worst +
-        "' would move by " + number(max_step) + " m, more than 'maximum "
-        "facet step' = " + number(parameters_.max_facet_step) +
-        " x the smallest member radius " + number(r_min) +
+        "' would move by " + number(max_step) +
+        " m, more than 'maximum "
+        "facet step' = " +
+        number(parameters_.max_facet_step) + " x the smallest member radius " +
+        number(r_min) +
         " m: the wall is too soft for the exchange interval (the staggered "
-        "scheme amplifies the wall displacement); " + remedy);
+        "scheme amplifies the wall displacement); " +
+        remedy);
     if (std::isfinite(r_min))
       {
         std::size_t offset = 0;
@@ -286,8 +292,7 @@ namespace rockfill::coupling
             throw CouplingError(
               "coupling: unstable exchange: " + what + " at exchange " +
               std::to_string(k) + " (t = " + number(s.time()) +
-              " s): the wall is too soft for the exchange interval; " +
-              remedy);
+              " s): the wall is too soft for the exchange interval; " + remedy);
           }
       }
 
@@ -310,12 +315,12 @@ namespace rockfill::coupling
     stats.min_relaxation_factor  = std::min(stats.min_relaxation_factor, omega);
     stats.max_relaxation_factor  = std::max(stats.max_relaxation_factor, omega);
     stats.last_force_mismatch    = mismatch;
-    stats.max_force_mismatch = std::max(stats.max_force_mismatch, mismatch);
-    stats.last_residual_m    = residual;
+    stats.max_force_mismatch     = std::max(stats.max_force_mismatch, mismatch);
+    stats.last_residual_m        = residual;
     stats.last_relative_residual =
       u2 > 0 ? std::sqrt(r2 / u2) : (r2 > 0 ? 1.0 : 0.0);
-    stats.last_step_m        = max_step;
-    stats.max_step_m         = std::max(stats.max_step_m, max_step);
+    stats.last_step_m          = max_step;
+    stats.max_step_m           = std::max(stats.max_step_m, max_step);
     stats.last_wall_contacts   = 0;
     stats.last_vertex_contacts = 0;
     for (const auto &w : walls)

@@ -90,11 +90,11 @@ namespace rockfill::coupling
     {
       unsigned int  exchange_interval = 0; ///< DEM steps per exchange
       std::string   relaxation;            ///< none|constant|aitken
-      unsigned long n_exchanges = 0;
-      unsigned long n_steps     = 0; ///< DEM steps the coupler saw
-      double last_relaxation_factor = 1; ///< omega of the last exchange
-      double min_relaxation_factor  = 1; ///< smallest omega used
-      double max_relaxation_factor  = 1; ///< largest omega used
+      unsigned long n_exchanges            = 0;
+      unsigned long n_steps                = 0; ///< DEM steps the coupler saw
+      double        last_relaxation_factor = 1; ///< omega of the last exchange
+      double        min_relaxation_factor  = 1; ///< smallest omega used
+      double        max_relaxation_factor  = 1; ///< largest omega used
       /// max over bodies of |F_DEM - F_FE|/S, last exchange and all
       double last_force_mismatch = 0, max_force_mismatch = 0;
       /// largest nodal |U~ - U| of the last exchange, m
@@ -120,8 +120,8 @@ namespace rockfill::coupling
       dem::Vec<2> applied   = dem::Vec<2>::Zero(); ///< Σ F_FE, N
       /// largest over the bodies of |R_b + F_b| / |F_b| (R_b the body's
       /// summed reactions, F_b its FE load; |R_b + F_b| without load)
-      double relative_imbalance = 0;
-      unsigned long exchange = 0; ///< the exchange it was computed at
+      double        relative_imbalance = 0;
+      unsigned long exchange           = 0; ///< the exchange it was computed at
     };
 
     /// Called after every exchange (logging, tests).

@@ -49,9 +49,9 @@ namespace rockfill::coupling
       aitken    ///< Aitken's dynamic omega (Irons-Tuck), bounded
     };
 
-    unsigned int exchange_interval = 10; ///< DEM steps between FE solves
-    Relaxation   relaxation        = Relaxation::none;
-    double       relaxation_factor = 0.5;  ///< omega, or omega_0 of aitken
+    unsigned int exchange_interval     = 10; ///< DEM steps between FE solves
+    Relaxation   relaxation            = Relaxation::none;
+    double       relaxation_factor     = 0.5;  ///< omega, or omega_0 of aitken
     double       min_relaxation_factor = 0.01; ///< aitken lower bound
     double       max_relaxation_factor = 1.0;  ///< aitken upper bound
     /// largest facet displacement increment per exchange, in units of the

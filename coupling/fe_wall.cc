@@ -35,10 +35,10 @@ namespace rockfill::coupling
   } // namespace
 
   FeWall::FeWall(fem::ElasticBody<2> &body, const dem::LinearContact &law)
-    : body_(body)
-    , law(law)
-    , name_(body.parameters().name)
-    , degree(body.parameters().fe_degree)
+      : body_(body)
+      , law(law)
+      , name_(body.parameters().name)
+      , degree(body.parameters().fe_degree)
   {
     if (body.n_dofs() == 0)
       throw CouplingError("coupling: FE body '" + name_ +
@@ -46,7 +46,8 @@ namespace rockfill::coupling
                           "before giving it to the coupler");
     if (degree != 1 && degree != 2)
       throw CouplingError("coupling: FE body '" + name_ + "' has degree " +
-                          std::to_string(degree) + "; only 1 and 2 are "
+                          std::to_string(degree) +
+                          "; only 1 and 2 are "
                           "supported");
     if (!(law.kn > 0))
       throw CouplingError("coupling: FE body '" + name_ +
@@ -226,7 +227,7 @@ namespace rockfill::coupling
   FeWall::apply_mean_loads()
   {
     LoadTotals totals;
-    totals.n_steps = n_steps;
+    totals.n_steps   = n_steps;
     const double inv = n_steps > 0 ? 1.0 / n_steps : 0.0;
 
     std::vector<dealii::Point<2>>     points;
@@ -251,9 +252,9 @@ namespace rockfill::coupling
       }
     body_.clear_loads();
     body_.add_point_forces(points, forces);
-    const auto F     = body_.total_applied_load();
-    totals.fe_force  = Vec(F[0], F[1]);
-    totals.dem_force = dem_sum * inv;
+    const auto F      = body_.total_applied_load();
+    totals.fe_force   = Vec(F[0], F[1]);
+    totals.dem_force  = dem_sum * inv;
     totals.load_scale = abs_sum * inv;
 
     // the segment profile of this interval
@@ -266,8 +267,8 @@ namespace rockfill::coupling
         const auto  &seg = segments[k];
         out.wall         = seg.wall;
         out.midpoint     = reference_point(k, 0.5);
-        out.length_m     = reference[seg.node_a].distance(reference[seg.node_b]);
-        out.force        = segment_sum[k] * inv;
+        out.length_m = reference[seg.node_a].distance(reference[seg.node_b]);
+        out.force    = segment_sum[k] * inv;
         const dealii::Tensor<1, 2> e =
           (reference[seg.node_b] - reference[seg.node_a]) / out.length_m;
         // sigma_n = -F.n/(L t), tau = F.e/(L t) (physics.md §4, 2D stress)
@@ -334,10 +335,9 @@ namespace rockfill::coupling
         const double target =
           servo_.target_stress_Pa * face_length_ * dem::thickness_2d;
         const double error = target - step_compressive_force;
-        double       vn =
-          step_stiffness > 0 ?
-                  servo_.gain_factor * error / (step_stiffness * dt) :
-                  (error > 0 ? servo_.max_speed : -servo_.max_speed);
+        double       vn    = step_stiffness > 0 ?
+                               servo_.gain_factor * error / (step_stiffness * dt) :
+                               (error > 0 ? servo_.max_speed : -servo_.max_speed);
         vn      = std::clamp(vn, -servo_.max_speed, servo_.max_speed);
         rigid_v = vn * normal_;
       }
@@ -346,14 +346,14 @@ namespace rockfill::coupling
     // x_a = X_a + d + U_a, v_a = v_rigid + dU_a/dt
     for (const auto &seg : segments)
       {
-        dem::Wall<2> &w = sim.walls[seg.wall];
-        const auto   &A = reference[seg.node_a];
-        const auto   &B = reference[seg.node_b];
+        dem::Wall<2>  &w  = sim.walls[seg.wall];
+        const auto    &A  = reference[seg.node_a];
+        const auto    &B  = reference[seg.node_b];
         const unsigned ia = 2 * seg.node_a, ib = 2 * seg.node_b;
         w.a = Vec(A[0], A[1]) + rigid_d + Vec(u_applied[ia], u_applied[ia + 1]);
         w.b = Vec(B[0], B[1]) + rigid_d + Vec(u_applied[ib], u_applied[ib + 1]);
-        w.velocity   = rigid_v + Vec(u_velocity[ia], u_velocity[ia + 1]);
-        w.velocity_b = rigid_v + Vec(u_velocity[ib], u_velocity[ib + 1]);
+        w.velocity     = rigid_v + Vec(u_velocity[ia], u_velocity[ia + 1]);
+        w.velocity_b   = rigid_v + Vec(u_velocity[ib], u_velocity[ib + 1]);
         w.displacement = rigid_d;
       }
   }
@@ -370,9 +370,9 @@ namespace rockfill::coupling
   std::vector<FeWall::NodeState>
   FeWall::node_states() const
   {
-    const auto                  f = body_.contact_face_nodal_loads();
-    const auto                 &is_vertex = body_.contact_face_node_is_vertex();
-    std::vector<NodeState>      out(reference.size());
+    const auto             f         = body_.contact_face_nodal_loads();
+    const auto            &is_vertex = body_.contact_face_node_is_vertex();
+    std::vector<NodeState> out(reference.size());
     for (unsigned int a = 0; a < reference.size(); ++a)
       {
         NodeState &s = out[a];
@@ -388,9 +388,8 @@ namespace rockfill::coupling
         s.tributary_length_m = tributary[a];
         // sigma_a = -f_a.n/(w_a t): exact for a uniform pressure, since
         // f_a = p w_a t then (physics.md §8)
-        s.normal_stress_Pa =
-          -(f[a][0] * normal_.x() + f[a][1] * normal_.y()) /
-          (tributary[a] * dem::thickness_2d);
+        s.normal_stress_Pa = -(f[a][0] * normal_.x() + f[a][1] * normal_.y()) /
+                             (tributary[a] * dem::thickness_2d);
         s.is_vertex = is_vertex[a];
       }
     return out;

@@ -404,19 +404,19 @@ namespace rockfill::coupling
     std::vector<double> u_applied, u_fe, u_velocity; ///< 2 per node
 
     // accumulators of the current interval
-    std::vector<double> load_sum;      ///< sum N_a(xi) F_c, 2 per node
-    std::vector<Vec>    segment_sum;   ///< sum of segment forces
-    std::vector<double> contacts_sum;  ///< sum of contact counts
-    Vec                 dem_sum = Vec::Zero();
-    double              abs_sum = 0;
+    std::vector<double> load_sum;     ///< sum N_a(xi) F_c, 2 per node
+    std::vector<Vec>    segment_sum;  ///< sum of segment forces
+    std::vector<double> contacts_sum; ///< sum of contact counts
+    Vec                 dem_sum    = Vec::Zero();
+    double              abs_sum    = 0;
     double              vertex_sum = 0; ///< contacts at s = 0 of a joint
-    unsigned int        n_steps = 0;
+    unsigned int        n_steps    = 0;
 
     double step_compressive_force = 0, step_stiffness = 0;
 
     std::vector<SegmentLoad> last_segment_loads;
     double                   last_mean_contacts        = 0;
     double                   last_mean_vertex_contacts = 0;
-    unsigned long            n_exchanges_ = 0;
+    unsigned long            n_exchanges_              = 0;
   };
 } // namespace rockfill::coupling

@@ -7,9 +7,10 @@ namespace rockfill::coupling
 {
   OscillationDetector::OscillationDetector(const unsigned int window,
                                            const double       growth)
-    : window(window)
-    , growth(growth)
-  {}
+      : window(window)
+      , growth(growth)
+  {
+  }
 
   void
   OscillationDetector::reset()

@@ -65,7 +65,9 @@ namespace rockfill::coupling::test
 
   /// A rigid DEM wall a -> b (its left normal points into the domain).
   inline dem::Wall<2>
-  rigid_wall(const char *name, const Vec2 &a, const Vec2 &b,
+  rigid_wall(const char               *name,
+             const Vec2               &a,
+             const Vec2               &b,
              const dem::LinearContact &c)
   {
     dem::Wall<2> w;
@@ -85,14 +87,15 @@ namespace rockfill::coupling::test
    * shifted by r (each resting in the pockets of the row below).
    */
   inline std::vector<Vec2>
-  hexagonal_packing(const double r, const unsigned int n_per_row,
+  hexagonal_packing(const double       r,
+                    const unsigned int n_per_row,
                     const unsigned int n_rows)
   {
     std::vector<Vec2> c;
     for (unsigned int k = 0; k < n_rows; ++k)
       {
-        const double       y = r + k * std::sqrt(3.0) * r;
-        const unsigned int n = k % 2 == 0 ? n_per_row : n_per_row - 1;
+        const double       y  = r + k * std::sqrt(3.0) * r;
+        const unsigned int n  = k % 2 == 0 ? n_per_row : n_per_row - 1;
         const double       x0 = k % 2 == 0 ? r : 2 * r;
         for (unsigned int i = 0; i < n; ++i)
           c.emplace_back(x0 + 2 * r * i, y);

@@ -19,17 +19,17 @@ namespace rockfill::coupling::test
   /// How a run of the soft box ended.
   struct SoftBoxOutcome
   {
-    bool          stable = false; ///< ran to the stage end or the limit
+    bool          stable  = false; ///< ran to the stage end or the limit
     bool          settled = false; ///< stage-end criterion met
     std::string   error;           ///< CouplingError message, if any
     unsigned long n_steps = 0, n_exchanges = 0;
     double        wall_seconds = 0;
     double        stress_Pa = 0, unbalanced_ratio = 0, relative_residual = 0;
     double        kinetic_energy = 0, max_kinetic_energy = 0; ///< J
-    double        last_omega = 1;
+    double        last_omega        = 1;
     double        base_deflection_m = 0, side_deflection_m = 0;
     bool          contained = false; ///< every member inside the cell
-    bool          finite = false;    ///< every member position finite
+    bool          finite    = false; ///< every member position finite
   };
 
   /**
@@ -44,25 +44,23 @@ namespace rockfill::coupling::test
                const CouplingParameters::Relaxation relaxation,
                const unsigned long                  max_steps = 200000)
   {
-    const double W = 0.1, Hs = 0.2, kn = 1e7, rho = 2650, t = 0.02;
-    const double y_platen = 0.155, target = 2e4;
-    fem::ElasticBody<2> base(block("base", 0, -t, W, 0, 10, 2, 2, y_max,
-                                   y_min, E),
-                             MPI_COMM_WORLD);
-    fem::ElasticBody<2> left(block("left", -t, 0, 0, Hs, 2, 20, 1, x_max,
-                                   x_min, E),
-                             MPI_COMM_WORLD);
-    fem::ElasticBody<2> right(block("right", W, 0, W + t, Hs, 1, 10, 2,
-                                    x_min, x_max, E),
-                              MPI_COMM_WORLD);
-    fem::ElasticBody<2> platen(block("platen", 0, y_platen, W, y_platen + t,
-                                     10, 2, 2, y_min, y_max, E),
-                               MPI_COMM_WORLD);
+    const double        W = 0.1, Hs = 0.2, kn = 1e7, rho = 2650, t = 0.02;
+    const double        y_platen = 0.155, target = 2e4;
+    fem::ElasticBody<2> base(
+      block("base", 0, -t, W, 0, 10, 2, 2, y_max, y_min, E), MPI_COMM_WORLD);
+    fem::ElasticBody<2> left(
+      block("left", -t, 0, 0, Hs, 2, 20, 1, x_max, x_min, E), MPI_COMM_WORLD);
+    fem::ElasticBody<2> right(
+      block("right", W, 0, W + t, Hs, 1, 10, 2, x_min, x_max, E),
+      MPI_COMM_WORLD);
+    fem::ElasticBody<2> platen(
+      block("platen", 0, y_platen, W, y_platen + t, 10, 2, 2, y_min, y_max, E),
+      MPI_COMM_WORLD);
     for (auto *b : {&base, &left, &right, &platen})
       b->setup();
     dem::Simulation<2> sim;
-    const auto         pack = dem::random_packing(
-      250, 0.002, 0.003, Vec2(0.0, 0.0), Vec2(W, 0.15), 7);
+    const auto         pack =
+      dem::random_packing(250, 0.002, 0.003, Vec2(0.0, 0.0), Vec2(W, 0.15), 7);
     for (std::size_t i = 0; i < pack.radii.size(); ++i)
       sim.particles.add_disk(pack.centres[i], pack.radii[i], rho);
     sim.contact                = law(kn, kn, 0.5);
@@ -71,9 +69,8 @@ namespace rockfill::coupling::test
     CouplingParameters cp;
     cp.exchange_interval = n;
     cp.relaxation        = relaxation;
-    cp.relaxation_factor = relaxation == CouplingParameters::Relaxation::aitken ?
-                             0.1 :
-                             0.5;
+    cp.relaxation_factor =
+      relaxation == CouplingParameters::Relaxation::aitken ? 0.1 : 0.5;
     Coupler coupler(sim, cp);
     for (auto *b : {&base, &left, &right})
       coupler.add_wall(*b, law(kn, kn, 0.3));
@@ -94,13 +91,12 @@ namespace rockfill::coupling::test
               sim.step();
             sim.request_diagnostics();
             sim.step();
-            const auto &d          = sim.diagnostics();
-            out.unbalanced_ratio   = d.unbalanced_ratio;
-            out.kinetic_energy     = d.kinetic_energy;
-            out.max_kinetic_energy = std::max(out.max_kinetic_energy,
-                                              d.kinetic_energy);
-            out.relative_residual =
-              coupler.statistics().last_relative_residual;
+            const auto &d        = sim.diagnostics();
+            out.unbalanced_ratio = d.unbalanced_ratio;
+            out.kinetic_energy   = d.kinetic_energy;
+            out.max_kinetic_energy =
+              std::max(out.max_kinetic_energy, d.kinetic_energy);
+            out.relative_residual = coupler.statistics().last_relative_residual;
             if (sim.n_steps() >= 20000 &&
                 std::abs(top.mean_stress() / target - 1) < 0.01 &&
                 out.unbalanced_ratio < 1e-3 && out.relative_residual < 1e-2)
@@ -115,9 +111,9 @@ namespace rockfill::coupling::test
       {
         out.error = e.what();
       }
-    out.wall_seconds = std::chrono::duration<double>(
-                         std::chrono::steady_clock::now() - t0)
-                         .count();
+    out.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
+        .count();
     out.n_steps           = sim.n_steps();
     out.n_exchanges       = coupler.statistics().n_exchanges;
     out.stress_Pa         = top.mean_stress();
@@ -131,10 +127,9 @@ namespace rockfill::coupling::test
     out.contained      = true;
     for (unsigned int m = 0; m < sim.particles.n_members(); ++m)
       {
-        const Vec2  &x = sim.particles.mx[m];
+        const Vec2  &x  = sim.particles.mx[m];
         const double rm = sim.particles.radius[m];
-        out.finite      = out.finite && std::isfinite(x.x()) &&
-                     std::isfinite(x.y());
+        out.finite = out.finite && std::isfinite(x.x()) && std::isfinite(x.y());
         out.contained = out.contained && x.x() > -rm && x.x() < W + rm &&
                         x.y() > -rm && x.y() < top_y + rm;
       }

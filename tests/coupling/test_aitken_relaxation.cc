@@ -18,7 +18,7 @@ TEST_CASE("aitken: on a linear scalar map the second factor is 1/(1+a) "
   const double     a = 3, b = 4;
   auto             G = [&](const double u) { return -a * u + b; };
   AitkenRelaxation aitken(0.5, 0.01, 1.0);
-  double           u = 0;
+  double           u  = 0;
   const double     w0 = aitken.next({G(u) - u});
   CHECK(w0 == 0.5);
   u += w0 * (G(u) - u);

@@ -25,9 +25,9 @@ TEST_CASE("benchmark: exchanges with a 20 000-dof wall", "[.benchmark]")
       // x_max, held at its back face; 100 disks (r = 4 mm) held against it
       // with overlaps of 5 um, sliding slowly along it.
       const unsigned int c = degree == 2 ? 1 : 2;
-      auto p = block("wall", -0.05, 0, 0, 1.0, 11 * c, 220 * c, degree,
-                     x_max, x_min, 200e9);
-      const auto t_setup = Clock::now();
+      auto               p = block(
+        "wall", -0.05, 0, 0, 1.0, 11 * c, 220 * c, degree, x_max, x_min, 200e9);
+      const auto          t_setup = Clock::now();
       fem::ElasticBody<2> body(p, MPI_COMM_WORLD);
       body.setup();
       const double setup_s =
@@ -36,8 +36,8 @@ TEST_CASE("benchmark: exchanges with a 20 000-dof wall", "[.benchmark]")
       const double       r = 0.004;
       for (unsigned int k = 0; k < 100; ++k)
         {
-          const unsigned b = sim.particles.add_disk(
-            Vec2(r - 5e-6, 0.005 + 0.0099 * k), r, 2650);
+          const unsigned b =
+            sim.particles.add_disk(Vec2(r - 5e-6, 0.005 + 0.0099 * k), r, 2650);
           sim.particles.fix_body(b);
           sim.particles.v[b] = Vec2(0, 1e-3);
         }
@@ -50,23 +50,23 @@ TEST_CASE("benchmark: exchanges with a 20 000-dof wall", "[.benchmark]")
       // warm-up
       for (unsigned int k = 0; k < 100; ++k)
         sim.step();
-      const auto   t0      = Clock::now();
-      const double before  = coupler.statistics().total_exchange_time_s;
-      const double solve0  = coupler.statistics().total_fe_solve_time_s;
-      const auto   n0      = coupler.statistics().n_exchanges;
-      const unsigned int n = 2000;
+      const auto         t0     = Clock::now();
+      const double       before = coupler.statistics().total_exchange_time_s;
+      const double       solve0 = coupler.statistics().total_fe_solve_time_s;
+      const auto         n0     = coupler.statistics().n_exchanges;
+      const unsigned int n      = 2000;
       for (unsigned int k = 0; k < n; ++k)
         sim.step();
       const double total =
         std::chrono::duration<double>(Clock::now() - t0).count();
-      const auto  &st = coupler.statistics();
-      const double n_ex = static_cast<double>(st.n_exchanges - n0);
+      const auto  &st       = coupler.statistics();
+      const double n_ex     = static_cast<double>(st.n_exchanges - n0);
       const double exchange = (st.total_exchange_time_s - before) / n_ex;
       const double solve    = (st.total_fe_solve_time_s - solve0) / n_ex;
       std::cout << "Q" << degree << " wall, " << body.n_dofs() << " dofs, "
-                << wall.n_segments() << " segments, "
-                << st.last_wall_contacts << " contacts ("
-                << st.last_vertex_contacts << " at a joint's start vertex): set-up + "
+                << wall.n_segments() << " segments, " << st.last_wall_contacts
+                << " contacts (" << st.last_vertex_contacts
+                << " at a joint's start vertex): set-up + "
                    "factorisation "
                 << setup_s << " s; per exchange " << exchange * 1e3
                 << " ms (FE solve " << solve * 1e3 << " ms); per DEM step "

@@ -24,8 +24,11 @@ namespace
   // One disk of radius r overlapping the floor by delta at x, held in place
   // (fix_body) with velocity v.
   void
-  add_fixed_disk(dem::Simulation<2> &sim, const double x, const double r,
-                 const double delta, const Vec2 &v = Vec2::Zero())
+  add_fixed_disk(dem::Simulation<2> &sim,
+                 const double        x,
+                 const double        r,
+                 const double        delta,
+                 const Vec2         &v = Vec2::Zero())
   {
     const unsigned b = sim.particles.add_disk(Vec2(x, r - delta), r, 2650);
     sim.particles.fix_body(b);
@@ -108,9 +111,9 @@ TEST_CASE("fe wall: static contact loads become N_a(xi) F at the face "
   // disks at x = 0.013 (segment [0, 0.02], xi = 0.65), x = 0.05 (a node:
   // mid-side for Q2, inside [0.04, 0.06] at xi = 0.5 for Q1) and x = 0.0871
   // ([0.08, 0.1], xi = 0.355), overlaps 1e-4, 2e-4, 3e-4 m
-  const std::vector<double> x = {0.013, 0.05, 0.0871}, delta = {1e-4, 2e-4,
-                                                                3e-4};
-  const std::vector<double> lo = {0.0, 0.04, 0.08};
+  const std::vector<double> x     = {0.013, 0.05, 0.0871},
+                            delta = {1e-4, 2e-4, 3e-4};
+  const std::vector<double> lo    = {0.0, 0.04, 0.08};
   for (unsigned int i = 0; i < 3; ++i)
     add_fixed_disk(sim, x[i], r, delta[i]);
   sim.contact = law(kn, kn, 0.5);
@@ -127,7 +130,7 @@ TEST_CASE("fe wall: static contact loads become N_a(xi) F at the face "
 
   // hand values: F_i = (0, -kn delta_i) on the wall; f_a = N_a(xi_i) F_i
   std::vector<double> expected(2 * body.contact_face_nodes().size(), 0.0);
-  auto node_at = [&](const double px) {
+  auto                node_at = [&](const double px) {
     const auto &X = body.contact_face_nodes();
     for (unsigned int a = 0; a < X.size(); ++a)
       if (std::abs(X[a][0] - px) < 1e-12)
@@ -161,7 +164,7 @@ TEST_CASE("fe wall: static contact loads become N_a(xi) F at the face "
   CHECK(t.load_scale == Approx(std::abs(total)).epsilon(1e-14));
 
   // the segment profile: each disk's force over its segment's length
-  const double L = 0.02 / degree;
+  const double L          = 0.02 / degree;
   double       sum_stress = 0;
   for (const auto &s : wall.segment_loads())
     {
@@ -262,7 +265,7 @@ TEST_CASE("fe wall: facets follow reference + rigid translation + elastic "
       U[2 * a + 1] = -2e-6 * (a + 1);
     }
   const double T = 0.5, dt = 1e-3;
-  const Vec2    v(0.0, -0.01);
+  const Vec2   v(0.0, -0.01);
   wall.set_rigid_velocity(v);
   wall.set_displacement(U, T);
   wall.advance(sim, dt);
@@ -274,10 +277,10 @@ TEST_CASE("fe wall: facets follow reference + rigid translation + elastic "
       const auto [na, nb] = wall.segment_nodes(k);
       const auto &w       = sim.walls[idx[k]];
       // x_a = X_a + 2 v dt + U_a; v_a = v + U_a / T
-      const Vec2 xa = Vec2(X[na][0], X[na][1]) + 2 * dt * v +
-                     Vec2(U[2 * na], U[2 * na + 1]);
-      const Vec2 xb = Vec2(X[nb][0], X[nb][1]) + 2 * dt * v +
-                     Vec2(U[2 * nb], U[2 * nb + 1]);
+      const Vec2 xa =
+        Vec2(X[na][0], X[na][1]) + 2 * dt * v + Vec2(U[2 * na], U[2 * na + 1]);
+      const Vec2 xb =
+        Vec2(X[nb][0], X[nb][1]) + 2 * dt * v + Vec2(U[2 * nb], U[2 * nb + 1]);
       CHECK((w.a - xa).norm() < 1e-17);
       CHECK((w.b - xb).norm() < 1e-17);
       CHECK((w.velocity - (v + Vec2(U[2 * na], U[2 * na + 1]) / T)).norm() <
@@ -295,7 +298,7 @@ TEST_CASE("fe wall: facets follow reference + rigid translation + elastic "
   wall.advance(sim, dt);
   const auto [n0, n1] = wall.segment_nodes(0);
   const auto &w0      = sim.walls[idx[0]];
-  const Vec2   v0 = n0 == 0 ? w0.velocity : w0.velocity_b;
+  const Vec2  v0      = n0 == 0 ? w0.velocity : w0.velocity_b;
   CHECK((v0 - (v + Vec2(0.0, 3e-6 / T))).norm() < 1e-18);
   (void)n1;
 }
@@ -355,8 +358,8 @@ TEST_CASE("fe wall: walls reordered behind the adapter are refused",
   fem::ElasticBody<2> body(floor_block(1), MPI_COMM_WORLD);
   body.setup();
   dem::Simulation<2> sim;
-  sim.walls.push_back(rigid_wall("left", Vec2(0, 1), Vec2(0, 0),
-                                 law(1e7, 1e7, 0)));
+  sim.walls.push_back(
+    rigid_wall("left", Vec2(0, 1), Vec2(0, 0), law(1e7, 1e7, 0)));
   FeWall wall(body, law(1e7, 1e7, 0.3));
   wall.attach(sim);
   sim.walls.erase(sim.walls.begin());

@@ -24,8 +24,7 @@ TEST_CASE("packed specimen in FE walls: DEM force == FE load at every "
   // walls reach above the specimen, which settles from a loose packing
   std::vector<std::unique_ptr<fem::ElasticBody<2>>> bodies;
   bodies.push_back(std::make_unique<fem::ElasticBody<2>>(
-    block("base", 0, -0.02, W, 0, 10, 1, 2, y_max, y_min, E),
-    MPI_COMM_WORLD));
+    block("base", 0, -0.02, W, 0, 10, 1, 2, y_max, y_min, E), MPI_COMM_WORLD));
   bodies.push_back(std::make_unique<fem::ElasticBody<2>>(
     block("left", -0.02, 0, 0, H, 1, 16, 1, x_max, x_min, E), MPI_COMM_WORLD));
   bodies.push_back(std::make_unique<fem::ElasticBody<2>>(
@@ -35,8 +34,8 @@ TEST_CASE("packed specimen in FE walls: DEM force == FE load at every "
     b->setup();
 
   dem::Simulation<2> sim;
-  const auto         pack = dem::random_packing(
-    250, 0.002, 0.003, Vec2(0.0, 0.0), Vec2(W, 0.15), 7);
+  const auto         pack =
+    dem::random_packing(250, 0.002, 0.003, Vec2(0.0, 0.0), Vec2(W, 0.15), 7);
   double weight = 0;
   for (std::size_t i = 0; i < pack.radii.size(); ++i)
     {
@@ -71,10 +70,10 @@ TEST_CASE("packed specimen in FE walls: DEM force == FE load at every "
     seen = coupler.statistics().n_exchanges;
     for (unsigned int i = 0; i < coupler.n_walls(); ++i)
       {
-        const auto F = coupler.wall(i).body().total_applied_load();
-        const Vec2 dem_total = sums[i] / steps;
-        const double diff    = (Vec2(F[0], F[1]) - dem_total).norm();
-        worst_abs            = std::max(worst_abs, diff);
+        const auto   F         = coupler.wall(i).body().total_applied_load();
+        const Vec2   dem_total = sums[i] / steps;
+        const double diff      = (Vec2(F[0], F[1]) - dem_total).norm();
+        worst_abs              = std::max(worst_abs, diff);
         if (dem_total.norm() > 1e-3 * weight)
           worst = std::max(worst, diff / dem_total.norm());
         sums[i].setZero();
@@ -98,7 +97,7 @@ TEST_CASE("packed specimen in FE walls: DEM force == FE load at every "
   while (sim.n_steps() % cp.exchange_interval != 0)
     sim.step();
 
-  const auto &st = coupler.statistics();
+  const auto &st      = coupler.statistics();
   const auto  balance = coupler.support_balance();
   std::cout << "packed specimen: " << sim.n_steps() << " steps, "
             << st.n_exchanges << " exchanges, unbalanced ratio " << ratio
@@ -109,8 +108,8 @@ TEST_CASE("packed specimen in FE walls: DEM force == FE load at every "
             << " N; body imbalance " << balance.relative_imbalance
             << "; wall contacts " << st.last_wall_contacts << " of which "
             << st.last_vertex_contacts << " at a joint's start vertex"
-            << "; FE solve time " << st.total_fe_solve_time_s
-            << " s of " << st.total_exchange_time_s << " s in exchanges\n";
+            << "; FE solve time " << st.total_fe_solve_time_s << " s of "
+            << st.total_exchange_time_s << " s in exchanges\n";
   REQUIRE(ratio < 1e-4);
   CHECK(seen == st.n_exchanges);
   CHECK(st.n_exchanges == sim.n_steps() / cp.exchange_interval);

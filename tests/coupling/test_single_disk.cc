@@ -19,8 +19,8 @@ namespace
   fem::ElasticBodyParameters<2>
   floor_block(const unsigned int degree, const double E)
   {
-    return block("floor", 0, -0.02, 0.11, 0, 11, 2, degree, y_max, y_min, E,
-                 0.3);
+    return block(
+      "floor", 0, -0.02, 0.11, 0, 11, 2, degree, y_max, y_min, E, 0.3);
   }
 } // namespace
 
@@ -69,8 +69,8 @@ TEST_CASE("single disk on an FE wall: displacement = F/kn + C F, C the "
   // The disk may not turn: a free disk would roll down the slope of a
   // tilting Q2 sub-segment (friction holds sliding, not rolling).
   sim.particles.inv_inertia[0] = 0.0;
-  sim.contact                = law(kn, kn, 0.5);
-  sim.settings.local_damping = 0.7;
+  sim.contact                  = law(kn, kn, 0.5);
+  sim.settings.local_damping   = 0.7;
   CouplingParameters cp;
   cp.exchange_interval = 20;
   Coupler coupler(sim, cp);
@@ -89,11 +89,10 @@ TEST_CASE("single disk on an FE wall: displacement = F/kn + C F, C the "
                         sim.walls[w].b.x() - sim.walls[w].a.x());
   const double expected = F / kn + C * F;
   const double measured = r - sim.particles.x[0].y();
-  std::cout << "single disk, degree " << degree << ": displacement "
-            << measured << " m, F/kn + C F = " << expected
-            << " m (relative difference " << measured / expected - 1
-            << "), C kn = " << C * kn << ", segment tilt " << tilt
-            << " rad, "
+  std::cout << "single disk, degree " << degree << ": displacement " << measured
+            << " m, F/kn + C F = " << expected << " m (relative difference "
+            << measured / expected - 1 << "), C kn = " << C * kn
+            << ", segment tilt " << tilt << " rad, "
             << coupler.statistics().n_exchanges << " exchanges\n";
   // Tolerance: Q1 at a symmetric position keeps the segment level, and the
   // series formula is exact: 1e-9 (measured 4e-14). The Q2 sub-segment
@@ -111,17 +110,17 @@ TEST_CASE("single disk on an FE wall: displacement = F/kn + C F, C the "
 
   // the wall carries F: nodal loads N_a(xi) F, the segment profile, the
   // support reaction, the force check of every exchange
-  const double xi = degree == 1 ? 0.5 : 0.25;
-  const std::vector<double> N =
-    degree == 1 ? std::vector<double>{1 - xi, xi} :
-                  std::vector<double>{(1 - xi) * (1 - 2 * xi),
-                                      4 * xi * (1 - xi),
-                                      xi * (2 * xi - 1)};
-  const auto f = body.contact_face_nodal_loads();
-  const auto X = body.contact_face_nodes();
+  const double              xi = degree == 1 ? 0.5 : 0.25;
+  const std::vector<double> N  = degree == 1 ?
+                                   std::vector<double>{1 - xi, xi} :
+                                   std::vector<double>{(1 - xi) * (1 - 2 * xi),
+                                                       4 * xi * (1 - xi),
+                                                       xi * (2 * xi - 1)};
+  const auto                f  = body.contact_face_nodal_loads();
+  const auto                X  = body.contact_face_nodes();
   for (unsigned int a = 0; a < X.size(); ++a)
     {
-      const double x = X[a][0];
+      const double x     = X[a][0];
       double       share = 0;
       for (unsigned int j = 0; j <= degree; ++j)
         if (std::abs(x - (0.05 + 0.01 * j / degree)) < 1e-12)

@@ -29,14 +29,14 @@ namespace
   fem::ElasticBodyParameters<2>
   soft_floor()
   {
-    return block("floor", 0, -0.02, 0.11, 0, 11, 2, 1, y_max, y_min, E_soft,
-                 0.3);
+    return block(
+      "floor", 0, -0.02, 0.11, 0, 11, 2, 1, y_max, y_min, E_soft, 0.3);
   }
 
   struct SqueezeResult
   {
-    double        force = 0; ///< on the rigid wall, N
-    double        omega = 0; ///< last relaxation factor
+    double        force        = 0; ///< on the rigid wall, N
+    double        omega        = 0; ///< last relaxation factor
     double        omega_second = 0; ///< of the second exchange
     unsigned long n_exchanges  = 0;
   };
@@ -50,8 +50,8 @@ namespace
     sim.particles.add_disk(Vec2(x_c, r - g / 2), r, 2650);
     sim.contact                = law(kn, kn, 0.5);
     sim.settings.local_damping = 0.7;
-    sim.walls.push_back(rigid_wall("top", Vec2(0.11, 2 * r - g),
-                                   Vec2(0, 2 * r - g), law(kn, kn, 0.5)));
+    sim.walls.push_back(rigid_wall(
+      "top", Vec2(0.11, 2 * r - g), Vec2(0, 2 * r - g), law(kn, kn, 0.5)));
     Coupler coupler(sim, cp);
     coupler.add_wall(body, law(kn, kn, 0.5));
     SqueezeResult result;
@@ -122,9 +122,8 @@ TEST_CASE("soft wall, long interval: a squeezed disk makes the plain "
     cp.relaxation_factor = 0.2;
     REQUIRE(0.2 < 2 / (1 + a));
     const auto res = squeeze(cp, 20000);
-    std::cout << "soft squeeze, constant 0.2: F = " << res.force
-              << " N, exact " << F_exact << " N (rigid floor "
-              << kn * g / 2 << " N)\n";
+    std::cout << "soft squeeze, constant 0.2: F = " << res.force << " N, exact "
+              << F_exact << " N (rigid floor " << kn * g / 2 << " N)\n";
     CHECK(res.force == Approx(F_exact).epsilon(1e-6));
     CHECK(res.omega == 0.2);
   }
@@ -135,8 +134,8 @@ TEST_CASE("soft wall, long interval: a squeezed disk makes the plain "
     const auto res       = squeeze(cp, 20000);
     std::cout << "soft squeeze, aitken: F = " << res.force << " N, exact "
               << F_exact << " N; second omega " << res.omega_second
-              << " (1/(1+a) = " << 1 / (1 + a) << "), last omega "
-              << res.omega << "\n";
+              << " (1/(1+a) = " << 1 / (1 + a) << "), last omega " << res.omega
+              << "\n";
     CHECK(res.force == Approx(F_exact).epsilon(1e-6));
     // the second factor of the linear quasi-static map is 1/(1+a)
     CHECK(res.omega_second == Approx(1 / (1 + a)).epsilon(0.02));
@@ -153,9 +152,8 @@ TEST_CASE("soft walls (E = 1e7 Pa), long interval (100 steps), packed "
     const auto out =
       run_soft_box(1e7, 100, CouplingParameters::Relaxation::none);
     std::cout << "soft box, no relaxation: "
-              << (out.stable ? "ran stably" : "stopped: " + out.error)
-              << " (" << out.n_steps << " steps, " << out.wall_seconds
-              << " s)\n";
+              << (out.stable ? "ran stably" : "stopped: " + out.error) << " ("
+              << out.n_steps << " steps, " << out.wall_seconds << " s)\n";
     if (out.stable)
       {
         CHECK(out.finite);
@@ -179,9 +177,8 @@ TEST_CASE("soft walls (E = 1e7 Pa), long interval (100 steps), packed "
               << out.unbalanced_ratio << ", relative residual "
               << out.relative_residual << ", kinetic energy "
               << out.kinetic_energy << " J of at most "
-              << out.max_kinetic_energy << " J, last omega "
-              << out.last_omega << ", deflection base "
-              << out.base_deflection_m << " m, sides "
+              << out.max_kinetic_energy << " J, last omega " << out.last_omega
+              << ", deflection base " << out.base_deflection_m << " m, sides "
               << out.side_deflection_m << " m\n";
     REQUIRE(out.stable);
     CHECK(out.settled);

@@ -13,8 +13,7 @@ using namespace rockfill;
 using namespace rockfill::coupling;
 using namespace rockfill::coupling::test;
 
-TEST_CASE("study: stable region of exchange interval against E",
-          "[.study]")
+TEST_CASE("study: stable region of exchange interval against E", "[.study]")
 {
   using R = CouplingParameters::Relaxation;
   std::cout << "| E (Pa) | interval (steps) | relaxation | outcome | steps "
@@ -30,9 +29,9 @@ TEST_CASE("study: stable region of exchange interval against E",
             !out.stable ?
               (out.error.find("growing") != std::string::npos ?
                  "stopped: growing oscillation" :
-                 out.error.find("sustained") != std::string::npos ?
+               out.error.find("sustained") != std::string::npos ?
                  "stopped: sustained oscillation" :
-                 out.error.find("facet step") != std::string::npos ?
+               out.error.find("facet step") != std::string::npos ?
                  "stopped: facet step" :
                  "stopped: " + out.error.substr(0, 60)) :
               (out.settled ? "stable, settled" : "stable, not settled");

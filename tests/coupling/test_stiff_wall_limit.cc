@@ -18,9 +18,9 @@ namespace
   // Hexagonal packing of 95 disks (r = 5 mm, 10 rows, 10 / 9 per row) in a
   // 0.1 m wide box, unbonded and frictionless: a unique elastic equilibrium
   // per stress. No gravity: the platen's stress alone loads it.
-  constexpr double       r = 0.005, W = 0.1, kn = 1e8, rho = 2650;
-  constexpr unsigned int n_rows  = 9;
-  const double           H0      = 2 * r + (n_rows - 1) * std::sqrt(3.0) * r;
+  constexpr double          r = 0.005, W = 0.1, kn = 1e8, rho = 2650;
+  constexpr unsigned int    n_rows = 9;
+  const double              H0     = 2 * r + (n_rows - 1) * std::sqrt(3.0) * r;
   const std::vector<double> stages = {1e5, 3e5, 1e5}; // Pa
 
   void
@@ -60,7 +60,7 @@ namespace
   {
     dem::Simulation<2> sim;
     add_specimen(sim);
-    const auto   c = law(kn, kn, 0.0);
+    const auto   c  = law(kn, kn, 0.0);
     const double Hs = 0.12;
     sim.walls.push_back(rigid_wall("base", Vec2(0, 0), Vec2(W, 0), c));
     sim.walls.push_back(rigid_wall("right", Vec2(W, 0), Vec2(W, Hs), c));
@@ -96,30 +96,28 @@ namespace
     // report on dem::Wall<2> joints), which a regular packing would hit
     // at every joint.
     const double        t = 0.02, Hs = 0.12;
-    fem::ElasticBody<2> left(block("left", -t, 0, 0, Hs, 1, 10, 1, x_max,
-                                   x_min, E),
-                             MPI_COMM_WORLD);
-    fem::ElasticBody<2> right(block("right", W, 0, W + t, Hs, 1, 5, 2, x_min,
-                                    x_max, E),
-                              MPI_COMM_WORLD);
-    fem::ElasticBody<2> base(block("base", 0, -t, W, 0, 5, 1, 2, y_max,
-                                   y_min, E),
-                             MPI_COMM_WORLD);
-    fem::ElasticBody<2> platen(block("platen", 0, H0, W, H0 + t, 10, 2, 1,
-                                     y_min, y_max, E),
-                               MPI_COMM_WORLD);
+    fem::ElasticBody<2> left(
+      block("left", -t, 0, 0, Hs, 1, 10, 1, x_max, x_min, E), MPI_COMM_WORLD);
+    fem::ElasticBody<2> right(
+      block("right", W, 0, W + t, Hs, 1, 5, 2, x_min, x_max, E),
+      MPI_COMM_WORLD);
+    fem::ElasticBody<2> base(
+      block("base", 0, -t, W, 0, 5, 1, 2, y_max, y_min, E), MPI_COMM_WORLD);
+    fem::ElasticBody<2> platen(
+      block("platen", 0, H0, W, H0 + t, 10, 2, 1, y_min, y_max, E),
+      MPI_COMM_WORLD);
     for (auto *b : {&left, &right, &base, &platen})
       b->setup();
     dem::Simulation<2> sim;
     add_specimen(sim);
     CouplingParameters cp;
     cp.exchange_interval = interval;
-    Coupler coupler(sim, cp);
+    Coupler    coupler(sim, cp);
     const auto c = law(kn, kn, 0.0);
     coupler.add_wall(left, c);
     coupler.add_wall(right, c);
     coupler.add_wall(base, c);
-    FeWall &top            = coupler.add_wall(platen, c);
+    FeWall &top             = coupler.add_wall(platen, c);
     top.servo().enabled     = true;
     top.servo().gain_factor = 0.5;
     top.servo().max_speed   = 0.05;
@@ -129,16 +127,16 @@ namespace
       {
         top.servo().target_stress_Pa = s;
         run_stage(sim, s, [&] {
-          return top.compressive_force() / (top.face_length() *
-                                            dem::thickness_2d);
+          return top.compressive_force() /
+                 (top.face_length() * dem::thickness_2d);
         });
         strains.push_back(-top.rigid_displacement().y() / H0);
       }
     std::cout << "  E = " << E << " Pa: " << sim.n_steps() << " steps, "
               << coupler.statistics().n_exchanges << " exchanges, "
               << coupler.statistics().total_exchange_time_s
-              << " s in exchanges, platen deflection "
-              << top.max_deflection() << " m\n";
+              << " s in exchanges, platen deflection " << top.max_deflection()
+              << " m\n";
     return strains;
   }
 } // namespace
