@@ -329,7 +329,9 @@ namespace rockfill::coupling
   void
   FeWall::advance(dem::Simulation<2> &sim, const double dt)
   {
-    if (servo_.enabled && dt > 0)
+    if (leader_ != nullptr)
+      rigid_v = follow_factor_ * leader_->rigid_velocity();
+    else if (servo_.enabled && dt > 0)
       {
         // PFC 5 wall servo (physics.md §4): v_n = alpha (F_t - F)/(K_c dt)
         const double target =
@@ -338,7 +340,14 @@ namespace rockfill::coupling
         double       vn    = step_stiffness > 0 ?
                                servo_.gain_factor * error / (step_stiffness * dt) :
                                (error > 0 ? servo_.max_speed : -servo_.max_speed);
-        vn      = std::clamp(vn, -servo_.max_speed, servo_.max_speed);
+        vn = std::clamp(vn, -servo_.max_speed, servo_.max_speed);
+        // first-order lag on the commanded speed, as dem::Wall<2>
+        if (servo_.response_time > 0)
+          {
+            const double v_now = rigid_v.dot(normal_);
+            vn =
+              v_now + (vn - v_now) * std::min(1.0, dt / servo_.response_time);
+          }
         rigid_v = vn * normal_;
       }
     rigid_d += rigid_v * dt;
@@ -365,6 +374,16 @@ namespace rockfill::coupling
     for (const auto &s : last_segment_loads)
       total += s.force;
     return -total.dot(normal_);
+  }
+
+  double
+  FeWall::mean_deflection() const
+  {
+    double sum = 0;
+    for (unsigned int a = 0; a < reference.size(); ++a)
+      sum += -tributary[a] * (u_applied[2 * a] * normal_.x() +
+                              u_applied[2 * a + 1] * normal_.y());
+    return sum / face_length_;
   }
 
   std::vector<FeWall::NodeState>

@@ -50,7 +50,12 @@ namespace rockfill::coupling
    * n the contact normal (into the DEM), F the compressive normal force of
    * the members on all facets, K_c their summed contact stiffness, F_target
    * = target stress x contact-face length x t (t = dem::thickness_2d);
-   * without contacts it moves at v_max towards the target.
+   * without contacts it moves at v_max towards the target. With a response
+   * time tau > 0 the commanded speed passes a first-order lag,
+   * v += (v_servo - v) min(1, dt/tau), as dem::Wall<2>'s servo. A body may
+   * instead follow another one (follow()): v_rigid = factor x the leader's
+   * v_rigid of the same step (e.g. a base mirroring a servo platen with
+   * factor -1).
    *
    * **Loads.** Every DEM step the force F_c that a contact puts on a facet
    * at its contact point is mapped to the face segment's coordinate xi and
@@ -84,6 +89,7 @@ namespace rockfill::coupling
       double target_stress_Pa = 0.0;  ///< compressive, on the contact face
       double gain_factor      = 0.5;  ///< alpha
       double max_speed        = 0.01; ///< v_max, m/s
+      double response_time    = 0.0;  ///< tau of the lag, s; 0 = none
     };
 
     /// One node of the contact face (output).
@@ -256,6 +262,18 @@ namespace rockfill::coupling
       rigid_v = v;
     }
 
+    /**
+     * @brief Move rigidly at @p factor times the rigid velocity of
+     * @p leader (nullptr: stop following). The leader must be advanced
+     * first in a step: couple it before this body. Overrides the servo.
+     */
+    void
+    follow(const FeWall *leader, double factor = -1.0)
+    {
+      leader_        = leader;
+      follow_factor_ = factor;
+    }
+
     /// @brief The servo settings (may be changed between steps).
     Servo &
     servo()
@@ -332,6 +350,13 @@ namespace rockfill::coupling
     double
     max_deflection() const;
 
+    /// @brief Mean deflection of the face away from the DEM domain,
+    /// sum_a w_a (-U_a . n) / L with the tributary lengths w_a, m (elastic
+    /// part: the compliance of the body seen from the DEM, e.g. the platen
+    /// correction of an axial strain).
+    double
+    mean_deflection() const;
+
     /// @brief Reaction of each support of the body for the last exchange's
     /// loads and solution, N (ElasticBody::support_reactions()).
     /// Collective; costs one pass over the cells.
@@ -398,8 +423,10 @@ namespace rockfill::coupling
     Vec                                    normal_;
     double                                 face_length_ = 0;
 
-    Vec   rigid_d = Vec::Zero(), rigid_v = Vec::Zero();
-    Servo servo_;
+    Vec           rigid_d = Vec::Zero(), rigid_v = Vec::Zero();
+    Servo         servo_;
+    const FeWall *leader_        = nullptr;
+    double        follow_factor_ = -1.0;
 
     std::vector<double> u_applied, u_fe, u_velocity; ///< 2 per node
 

@@ -291,6 +291,10 @@ TEST_CASE("fe wall: facets follow reference + rigid translation + elastic "
   CHECK((wall.rigid_displacement() - 2 * dt * v).norm() < 1e-18);
   // U_a, -U_a . n is the deflection away from the DEM: max 2e-6 n
   CHECK(wall.max_deflection() == Approx(2e-6 * n).epsilon(1e-12));
+  // its mean over the face (tributary weights integrate a linear function
+  // exactly): the value at the middle node, a = 2.5 degree
+  CHECK(wall.mean_deflection() ==
+        Approx(2e-6 * (2.5 * degree + 1)).epsilon(1e-12));
   // a second increment: the velocity is the new change over T
   std::vector<double> U2 = U;
   U2[1] += 3e-6;
@@ -350,6 +354,43 @@ TEST_CASE("fe wall servo: v = alpha (F_target - F)/(K_c dt) along the "
   wall.servo().enabled = true;
   sim.step();
   CHECK(wall.rigid_velocity().y() == wall.servo().max_speed);
+}
+
+TEST_CASE("fe wall servo: first-order response lag, and a follower "
+          "mirroring it",
+          "[fe_wall][servo]")
+{
+  fem::ElasticBody<2> floor(floor_block(1), MPI_COMM_WORLD);
+  fem::ElasticBody<2> ceiling(
+    block("ceiling", 0, 0.05, 0.1, 0.07, 5, 1, 1, y_min, y_max),
+    MPI_COMM_WORLD);
+  floor.setup();
+  ceiling.setup();
+  dem::Simulation<2> sim;
+  const double       r = 0.005, kn = 1e7, delta = 1e-4;
+  add_fixed_disk(sim, 0.031, r, delta);
+  sim.contact = law(kn, kn, 0.5);
+  CouplingParameters cp;
+  cp.exchange_interval = 1000;
+  Coupler coupler(sim, cp);
+  FeWall &lead                  = coupler.add_wall(floor, law(kn, kn, 0.5));
+  FeWall &follower              = coupler.add_wall(ceiling, law(kn, kn, 0.5));
+  lead.servo().enabled          = true;
+  lead.servo().target_stress_Pa = 2e4;
+  lead.servo().gain_factor      = 0.4;
+  lead.servo().max_speed        = 10.0;
+  follower.follow(&lead, -1.0);
+  sim.initialise();
+  const double dt            = sim.time_step();
+  lead.servo().response_time = 4 * dt;
+  sim.step();
+  // v = 0 + (v_servo - 0) min(1, dt/tau) = v_servo/4
+  const double v_servo = 0.4 * (2000.0 - kn * delta) / (kn * dt);
+  REQUIRE(v_servo < 10.0);
+  CHECK(lead.rigid_velocity().y() == Approx(v_servo / 4).epsilon(1e-12));
+  CHECK(follower.rigid_velocity().y() == -lead.rigid_velocity().y());
+  CHECK(follower.rigid_displacement().y() ==
+        Approx(-v_servo / 4 * dt).epsilon(1e-12));
 }
 
 TEST_CASE("fe wall: walls reordered behind the adapter are refused",
