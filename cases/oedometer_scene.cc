@@ -91,6 +91,13 @@ namespace rockfill::cases
                       "its rate study)");
     prm.declare_entry("gain factor", "0.5", Patterns::Double(1e-6, 1.0),
                       "Servo gain alpha: v = alpha (F_target - F)/(K dt)");
+    prm.declare_entry("density scaling", "1", Patterns::Double(1.0, 1e8),
+                      "Inertial masses are this many times the real ones in "
+                      "the test (1 = none; a speed knob for quasi-static tests, "
+                      "see the error-against-run-time studies)");
+    prm.declare_entry("servo response time", "1e-4", Patterns::Double(0.0, 10.0),
+                      "First-order lag of the platen speed (s); 0 = the servo "
+                      "speed is applied at once");
     prm.declare_entry("stress tolerance", "0.01", Patterns::Double(1e-6, 1.0),
                       "A stage holds until |stress/target - 1| is below this...");
     prm.declare_entry("unbalanced ratio tolerance", "1e-3", Patterns::Double(1e-12, 1.0),
@@ -140,6 +147,8 @@ namespace rockfill::cases
     both_platens_   = prm.get("platens") == "both";
     max_speed_      = prm.get_double("max speed");
     gain_           = prm.get_double("gain factor");
+    servo_response_ = prm.get_double("servo response time");
+    density_scaling_ = prm.get_double("density scaling");
     stress_tolerance_   = prm.get_double("stress tolerance");
     ratio_tolerance_    = prm.get_double("unbalanced ratio tolerance");
     max_stage_duration_ = prm.get_double("max stage duration");
@@ -167,6 +176,7 @@ namespace rockfill::cases
       }
     specimen_p_.both_platens = both_platens_;
     specimen_p_.servo_gain   = gain_;
+    specimen_p_.servo_response = servo_response_;
     errors.throw_if_any();
   }
 
@@ -210,7 +220,8 @@ namespace rockfill::cases
         bonds.sigma_c[k] = st;
         bonds.tau_c[k]   = ss;
       }
-    sim.settings = integration_.settings();
+    sim.settings             = integration_.settings();
+    sim.particles.mass_scale = density_scaling_;
     sim.properties_changed();
   }
 
@@ -367,7 +378,8 @@ namespace rockfill::cases
         std::snprintf(name, sizeof name, "stage %u: %.0f kPa", k + 1, target / 1e3);
         const auto t0 = Clock::now();
         const auto st = cycle_to_stress(
-          sim, name, target, both_platens_, gain_, max_speed_, stress_tolerance_,
+          sim, name, target, both_platens_, gain_, max_speed_, servo_response_,
+          stress_tolerance_,
           ratio_tolerance_, max_stage_duration_, ctx.info.progress,
           [&](dem::Simulation<2> &s) {
             history.add_row(measure(k + 1, target));

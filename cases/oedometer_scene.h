@@ -65,6 +65,7 @@ namespace rockfill::cases
     std::vector<double> stresses_, chain_stresses_;
     bool                both_platens_ = true, save_specimen_ = true;
     double              max_speed_ = 0.01, gain_ = 0.5, stress_tolerance_ = 0.01;
+    double              servo_response_ = 1e-4, density_scaling_ = 1.0;
     double              ratio_tolerance_ = 1e-3, max_stage_duration_ = 2.0;
     double              history_interval_ = 1e-3;
 

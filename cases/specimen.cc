@@ -88,6 +88,19 @@ namespace rockfill::cases
                       "the paper)");
     prm.declare_entry("preparation friction", "0", Patterns::Double(0.0, 10.0),
                       "Contact friction during preparation (0 in the paper)");
+    prm.declare_entry("preparation damping ratio", "0.3", Patterns::Double(0.0, 0.99),
+                      "Viscous normal damping ratio of the contacts during "
+                      "preparation only (a numerical aid): with bonds 5000 "
+                      "times softer than the contacts (9e6 against 5e10 N/m) "
+                      "clumps rattle against their neighbours like impact "
+                      "oscillators, which local damping hardly damps (measured: "
+                      "unbalanced forces 100 times a clump's weight after 0.2 s)");
+    prm.declare_entry("preparation density scaling", "100", Patterns::Double(1.0, 1e8),
+                      "Inertial masses are this many times the real ones during "
+                      "preparation (density scaling for a quasi-static "
+                      "preparation: the time step grows by its square root; "
+                      "gravity keeps the real masses). The test uses "
+                      "loading/density scaling");
     prm.declare_entry("preparation platen stiffness", "5e8", Patterns::Double(1.0, 1e16),
                       "Normal stiffness of the platens during preparation (N/m)");
     prm.declare_entry("preparation lateral wall stiffness", "5e7",
@@ -137,6 +150,8 @@ namespace rockfill::cases
     prep_contact_kn      = prm.get_double("preparation contact stiffness");
     prep_contact_ks      = prm.get_double("preparation shear stiffness");
     prep_friction        = prm.get_double("preparation friction");
+    prep_damping         = prm.get_double("preparation damping ratio");
+    prep_density_scaling = prm.get_double("preparation density scaling");
     prep_wall_kn         = prm.get_double("preparation platen stiffness");
     prep_lateral_kn      = prm.get_double("preparation lateral wall stiffness");
     prep_bond_k          = prm.get_double("preparation bond stiffness");
@@ -182,7 +197,8 @@ namespace rockfill::cases
   PipelineStage
   cycle_to_stress(dem::Simulation<2> &sim, const std::string &name,
                   const double stress, const bool both, const double gain,
-                  const double max_speed, const double stol, const double rtol,
+                  const double max_speed, const double response,
+                  const double stol, const double rtol,
                   const double max_duration, const bool progress,
                   const std::function<void(dem::Simulation<2> &)> &every_step,
                   const std::function<bool(const dem::Simulation<2> &)> &wants)
@@ -194,6 +210,7 @@ namespace rockfill::cases
     // platen alone: halve its gain so that the loop gain stays alpha
     top.gain_factor   = both ? 0.5 * gain : gain;
     top.max_speed     = max_speed;
+    top.response_time = response;
     // the bottom platen mirrors the top one: both move towards each other
     bot.motion   = dem::WallMotion::velocity;
     bot.velocity = dem::Vec<2>::Zero();
@@ -316,6 +333,7 @@ namespace rockfill::cases
     exo.contact.kn       = p.prep_contact_kn; // no shear stiffness, no friction
     exo.contact.ks       = p.prep_contact_ks; // in the paper
     exo.contact.friction = p.prep_friction;
+    exo.contact.damping_n = p.prep_damping;
     exo.settings         = integration.settings();
     exo.initialise();
     stages.push_back({"place exo-disks (" + std::to_string(pack.radii.size()) + ")",
@@ -355,7 +373,10 @@ namespace rockfill::cases
     report(stages.back(), progress);
 
     // --- 3. the top platen onto the specimen, cycling to equilibrium at the
-    //        preparation stress with the preparation properties -------------
+    //        preparation stress with the preparation properties (density
+    //        scaled: not during the expansion, whose growth is not slow) ----
+    exo.particles.mass_scale = p.prep_density_scaling;
+    exo.properties_changed();
     {
       double y_max = 0.0;
       for (unsigned m = 0; m < exo.particles.n_members(); ++m)
@@ -370,7 +391,8 @@ namespace rockfill::cases
         }
       auto st = cycle_to_stress(exo, "cycle exo-disks at preparation stress",
                                 p.prep_stress, p.both_platens, p.servo_gain,
-                                p.platen_speed, p.stress_tolerance, p.ratio_tolerance,
+                                p.platen_speed, p.servo_response, p.stress_tolerance,
+                                p.ratio_tolerance,
                                 p.max_duration, progress);
       stages.push_back(st);
       report(stages.back(), progress);
@@ -406,6 +428,7 @@ namespace rockfill::cases
       }
     sim.contact  = exo.contact;
     sim.settings = integration.settings();
+    sim.particles.mass_scale = p.prep_density_scaling;
     sim.initialise();
     stages.push_back({"replace exo-disks by grains (" +
                         std::to_string(sim.particles.n_bodies()) + " clumps, " +
@@ -418,8 +441,9 @@ namespace rockfill::cases
     // --- 5. cycling to equilibrium at the preparation stress -------------------
     stages.push_back(cycle_to_stress(sim, "cycle grains at preparation stress",
                                      p.prep_stress, p.both_platens, p.servo_gain,
-                                     p.platen_speed, p.stress_tolerance,
-                                     p.ratio_tolerance, p.max_duration, progress));
+                                     p.platen_speed, p.servo_response,
+                                     p.stress_tolerance, p.ratio_tolerance,
+                                     p.max_duration, progress));
     report(stages.back(), progress);
     sp.bonds_broken_in_preparation = sim.bonds()->n_broken();
     return stages;

@@ -91,6 +91,8 @@ namespace rockfill::cases
     double prep_contact_kn   = 5e10;
     double prep_contact_ks   = 0.0;
     double prep_friction     = 0.0;
+    double prep_damping      = 0.3; ///< viscous normal damping ratio
+    double prep_density_scaling = 100.0; ///< inertial mass factor
     double prep_wall_kn      = 5e8;
     double prep_lateral_kn   = 5e7;
     double prep_bond_k       = 9e6;  ///< per bond, N/m
@@ -102,6 +104,7 @@ namespace rockfill::cases
     bool   both_platens       = true;
     double platen_speed       = 0.1; ///< servo speed cap in preparation, m/s
     double servo_gain         = 0.5;
+    double servo_response     = 1e-4; ///< s, lag of the servo speed
 
     static void
     declare(dealii::ParameterHandler &prm);
@@ -147,7 +150,7 @@ namespace rockfill::cases
    */
   PipelineStage
   cycle_to_stress(dem::Simulation<2> &sim, const std::string &name, double stress,
-                  bool both, double gain, double max_speed,
+                  bool both, double gain, double max_speed, double response_time,
                   double stress_tolerance, double ratio_tolerance,
                   double max_duration, bool progress,
                   const std::function<void(dem::Simulation<2> &)> &every_step = {},

@@ -32,6 +32,25 @@ namespace rockfill::coupling
           N[2] = xi * (2.0 * xi - 1.0);
         }
     }
+    /**
+     * Links a segment to the previous one of its polyline, if the DEM can
+     * use it (a dem::Wall<2>::previous_in_chain member: a member near a
+     * joint that touches the previous segment inside is then not touched
+     * again by this segment's start vertex). Without the member, a no-op.
+     */
+    template <typename Wall>
+    auto
+    link_previous(Wall &w, const int previous, int)
+      -> decltype(w.previous_in_chain = previous, void())
+    {
+      w.previous_in_chain = previous;
+    }
+
+    template <typename Wall>
+    void
+    link_previous(Wall &, const int, long)
+    {
+    }
   } // namespace
 
   FeWall::FeWall(fem::ElasticBody<2> &body, const dem::LinearContact &law)
@@ -159,6 +178,9 @@ namespace rockfill::coupling
         w.damping_s       = law.damping_s;
         w.motion          = dem::WallMotion::external;
         w.skip_end_vertex = k + 1 < segments.size();
+        link_previous(w,
+                      k > 0 ? static_cast<int>(segments[k - 1].wall) : -1,
+                      0);
         w.record_contacts = true;
         segments[k].wall  = static_cast<unsigned int>(sim.walls.size());
         sim.walls.push_back(w);

@@ -28,7 +28,10 @@ namespace rockfill::coupling
    * 2. The chain is oriented so that each segment's left normal is the
    * face's outward normal (contact_normal(), which points into the DEM
    * domain); all but the last segment give up their end vertex
-   * (skip_end_vertex), so a member at a joint is counted once. Each
+   * (skip_end_vertex), so a member at a joint is counted once (and, where
+   * dem::Wall<2> has the field, each is linked to the previous one,
+   * previous_in_chain, so that a member touching a segment near the next
+   * one's start vertex is not counted again by that vertex). Each
    * segment is WallMotion::external, records its contact loads, and uses
    * the member-wall contact law given at construction. Its name is
    * "<body name>:<k>".
@@ -376,12 +379,13 @@ namespace rockfill::coupling
     /**
      * @brief Contacts per step over the last interval that touch a segment
      * at its start vertex a (s = 0) where a previous segment of the chain
-     * ends. A member near a joint that touches the previous segment inside
-     * is also touched by that vertex (dem::Wall<2> leaves only end
-     * vertices to the next segment), which counts it twice; members beyond
-     * a convex joint touch the vertex alone, once. On a nearly flat face
-     * almost all of these are such double contacts: a diagnostic until the
-     * DEM skips them.
+     * ends. Members beyond a convex joint touch the vertex alone (one
+     * contact, rare on a nearly flat face). While dem::Wall<2> has no
+     * `previous_in_chain` link, a member near a joint that touches the
+     * previous segment inside is touched by that vertex too and counted
+     * twice: then almost all of these are such double contacts (a
+     * diagnostic); with the link (set by attach() when dem has it) they
+     * are skipped.
      */
     double
     mean_vertex_contacts() const

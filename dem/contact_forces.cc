@@ -40,9 +40,10 @@ namespace rockfill::dem
       const unsigned *pj = nl.partner.data();
       double         *sh = nl.shear.data();
       const double kn = law.kn, ks = law.ks, mu = law.friction;
-      // c = 2 beta sqrt(m_c k): the mass-independent part, sqrt(m_c) later
-      const double cn0 = 2.0 * law.damping_n * std::sqrt(kn);
-      const double cs0 = 2.0 * law.damping_s * std::sqrt(ks);
+      // c = 2 beta sqrt(m_c k): the mass-independent part, sqrt(m_c) later;
+      // with density scaling the inertial masses, so that beta holds
+      const double cn0 = 2.0 * law.damping_n * std::sqrt(kn * p.mass_scale);
+      const double cs0 = 2.0 * law.damping_s * std::sqrt(ks * p.mass_scale);
 
       unsigned long n_contacts = 0, n_loaded = 0;
       double        sum_force = 0.0, energy = 0.0;
@@ -126,8 +127,8 @@ namespace rockfill::dem
         {
           Wall<2> &wall = walls[w];
           auto    &wp   = nl.wall_pairs[w];
-          const double cn0 = 2.0 * wall.damping_n * std::sqrt(wall.kn);
-          const double cs0 = 2.0 * wall.damping_s * std::sqrt(wall.ks);
+          const double cn0 = 2.0 * wall.damping_n * std::sqrt(wall.kn * p.mass_scale);
+          const double cs0 = 2.0 * wall.damping_s * std::sqrt(wall.ks * p.mass_scale);
           V            fw  = V::Zero();
           double       kw  = 0.0;
           unsigned     nw  = 0;

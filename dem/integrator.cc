@@ -28,6 +28,8 @@ namespace rockfill::dem
   {
     IntegrationTally t;
     const double     dt_mid = 0.5 * (dt_prev + dt);
+    // density scaling: inertial mass = mass_scale x mass (gravity: real)
+    const double     inv_scale = 1.0 / p.mass_scale;
     const unsigned   nb     = p.n_bodies();
     for (unsigned b = 0; b < nb; ++b)
       {
@@ -47,14 +49,14 @@ namespace rockfill::dem
             F.y() = damped(F.y(), v0.y(), alpha);
             M     = damped(M, w0, alpha);
           }
-        const Vec<2> v1 = v0 + (dt_mid * p.inv_mass[b]) * F;
-        const double w1 = w0 + dt_mid * p.inv_inertia[b] * M;
+        const Vec<2> v1 = v0 + (dt_mid * inv_scale * p.inv_mass[b]) * F;
+        const double w1 = w0 + dt_mid * inv_scale * p.inv_inertia[b] * M;
         if (diagnostics)
           {
             // energies at step n: velocities as the mean of the half steps
             const Vec<2> vn = 0.5 * (v0 + v1);
             const double wn = 0.5 * (w0 + w1);
-            t.kinetic_energy +=
+            t.kinetic_energy += // of the real masses
               0.5 * m * vn.squaredNorm() + 0.5 * p.inertia[b] * wn * wn;
             t.gravity_energy -= m * g.dot(p.x[b]);
           }

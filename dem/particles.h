@@ -115,6 +115,15 @@ namespace rockfill::dem
     kinetic_energy(const std::vector<V>       &vel,
                    const std::vector<Angular> &spin) const;
 
+    /**
+     * Density (mass) scaling for quasi-static runs (physics.md §1): the
+     * inertial mass and inertia of every body are mass_scale times the
+     * real ones, so that the critical step grows by sqrt(mass_scale);
+     * gravity keeps the real mass. Valid only while the kinetic energy
+     * stays negligible; 1 = none.
+     */
+    double mass_scale = 1.0;
+
     // ---- body data (one entry per body) --------------------------------
     std::vector<V>           x;      ///< centroid, m (step n)
     std::vector<Orientation> q;      ///< orientation (step n)

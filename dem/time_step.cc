@@ -79,13 +79,13 @@ namespace rockfill::dem
           }
         if (kt > 0.0)
           {
-            const double dt = std::sqrt(p.mass[b] / kt);
+            const double dt = std::sqrt(p.mass_scale * p.mass[b] / kt);
             if (dt < best.dt)
               best = {dt, b, false};
           }
         if (kr > 0.0)
           {
-            const double dt = std::sqrt(p.inertia[b] / kr);
+            const double dt = std::sqrt(p.mass_scale * p.inertia[b] / kr);
             if (dt < best.dt)
               best = {dt, b, true};
           }

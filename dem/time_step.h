@@ -33,7 +33,8 @@ namespace rockfill::dem
    * that the step stays finite. The result is min_i dt_i times the viscous
    * correction sqrt(1 + beta^2) - beta of the central-difference scheme
    * for a damped oscillator (Belytschko, Liu & Moran 2000, §6.4), beta the
-   * largest damping ratio. Intact parallel bonds add max(kn, ks) A to
+   * largest damping ratio. Masses and inertias are the inertial ones
+   * (times Particles::mass_scale). Intact parallel bonds add max(kn, ks) A to
    * K_i and kn I + ks A l^2 to K_rot,i of both bodies (PFC's
    * pbTransStiff and pbAngStiff, physics.md §1).
    */

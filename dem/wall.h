@@ -69,6 +69,11 @@ namespace rockfill::dem
     double     target_stress = 0.0;  ///< servo: target normal stress, Pa
     double     gain_factor   = 0.5;  ///< servo: alpha
     double     max_speed     = 0.01; ///< servo: speed cap, m/s
+    /// servo: response time tau (s) of a first-order lag on the commanded
+    /// speed, v += (v_servo - v) min(1, dt/tau); 0 = none. A lag of a few
+    /// wave transit times keeps a servo on a stiff, light specimen from
+    /// chattering (the commanded speed flips with every contact impact)
+    double     response_time = 0.0;
 
     // loads of the current step (written by the force loop)
     Vec<2>   force     = Vec<2>::Zero(); ///< force of members on the wall, N
@@ -136,7 +141,12 @@ namespace rockfill::dem
       double       vn     = (stiffness > 0.0) ?
                               gain_factor * error / (stiffness * dt) :
                               (error > 0.0 ? max_speed : -max_speed);
-      vn       = std::clamp(vn, -max_speed, max_speed);
+      vn = std::clamp(vn, -max_speed, max_speed);
+      if (response_time > 0.0)
+        {
+          const double v_now = velocity.dot(normal());
+          vn = v_now + (vn - v_now) * std::min(1.0, dt / response_time);
+        }
       velocity = vn * normal();
     }
 

@@ -80,3 +80,27 @@ TEST_CASE("a fixed time step above the critical one is refused", "[time step]")
   CHECK_NOTHROW(ok.initialise());
   CHECK(ok.time_step() == 0.5 * crit);
 }
+
+TEST_CASE("density scaling: the critical step grows by sqrt(scale), statics "
+          "keep the real weight",
+          "[time step][density scaling]")
+{
+  auto a = disk_on_floor(1e7, 0.0, 0.0);
+  a.initialise();
+  auto b = disk_on_floor(1e7, 0.0, 0.0);
+  b.particles.mass_scale = 100.0;
+  b.initialise();
+  CHECK(b.critical_step().dt == Approx(10.0 * a.critical_step().dt).epsilon(1e-12));
+  // at rest under gravity on the floor: the floor carries the real weight
+  for (auto *s : {&a, &b})
+    {
+      s->settings.gravity       = Vec<2>(0.0, -9.81);
+      s->settings.local_damping = 0.7;
+      for (int k = 0; k < 20000; ++k)
+        s->step();
+      const double weight = s->particles.mass[0] * 9.81;
+      CHECK(s->walls[0].normal_force() == Approx(weight).epsilon(1e-6));
+    }
+  // and it took ten times fewer steps per simulated second
+  CHECK(b.time() == Approx(10.0 * a.time()).epsilon(1e-9));
+}
