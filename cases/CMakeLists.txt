@@ -16,6 +16,7 @@ add_library(rockfill_cases STATIC
   scene.cc
   scene_file.cc
   specimen.cc
+  study.cc
   weibull.cc
   weibull_command.cc
 )

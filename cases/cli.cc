@@ -5,6 +5,7 @@
 #include "json.h"
 #include "scene.h"
 #include "scene_file.h"
+#include "study.h"
 #include "weibull_command.h"
 
 #include <dem/simulation.h>
@@ -40,6 +41,11 @@ namespace rockfill::cases
       "      Weibull statistics (regression and maximum likelihood with 95 %\n"
       "      intervals, exact Kolmogorov-Smirnov test) of one column of\n"
       "      positive strengths; writes weibull.json and weibull.png.\n"
+      "  rockfill study STUDY.prm [--output DIR] [--jobs N] [--quiet]\n"
+      "      Runs the variants of a base scene (one at a time, timed; --jobs N\n"
+      "      runs N at once, untimed) and writes study.csv, study.json and\n"
+      "      error_vs_time.png: error against the reference variant and\n"
+      "      wall-clock, Pareto front marked (README: error-against-run-time).\n"
       "  rockfill --help | --version\n"
       "Options:\n"
       "  --output DIR     output folder of the run\n"
@@ -293,6 +299,8 @@ namespace rockfill::cases
   int
   cli_main(int argc, char **argv)
   {
+    if (argc >= 2 && std::string(argv[1]) == "study")
+      return study_main(argc, argv);
     try
       {
         const Options o = parse_options(argc, argv);
