@@ -326,7 +326,7 @@ namespace rockfill::cases
       "name"};
 
     Study
-    read_study(const std::string &path)
+    read_study(const std::string &path, const std::string &base_override)
     {
       if (!fs::is_regular_file(path))
         throw InputError("study file '" + path + "' does not exist or is not a file");
@@ -390,8 +390,15 @@ namespace rockfill::cases
         const auto it = values.find(k);
         return it == values.end() ? fallback : it->second;
       };
-      const std::string base = get("base scene", "");
-      if (base.empty())
+      const std::string base = base_override.empty() ? get("base scene", "") : base_override;
+      if (!base_override.empty())
+        {
+          // --base: relative to the working folder
+          st.base_scene = base;
+          if (!fs::is_regular_file(base))
+            errors.add("--base '" + base + "': no such file");
+        }
+      else if (base.empty())
         errors.add(path + ": parameter 'study/base scene' is missing (the scene "
                           "file whose variants are run)");
       else
@@ -900,7 +907,8 @@ namespace rockfill::cases
   {
     try
       {
-        std::string file, output;
+        std::string file, output, base;
+        std::vector<Assignment> sets;
         bool        quiet = false;
         long        jobs  = 0;
         for (int k = 2; k < argc; ++k)
@@ -923,9 +931,13 @@ namespace rockfill::cases
               }
             else if (a == "--quiet")
               quiet = true;
+            else if (a == "--base")
+              base = value();
+            else if (a == "--set")
+              sets.push_back(parse_override(value()));
             else if (!a.empty() && a[0] == '-')
               throw InputError("unknown option '" + a + "' for 'study'; allowed: "
-                               "--output DIR, --jobs N, --quiet");
+                               "--output DIR, --jobs N, --base SCENE, --set P=V, --quiet");
             else if (file.empty())
               file = a;
             else
@@ -933,7 +945,9 @@ namespace rockfill::cases
           }
         if (file.empty())
           throw InputError("'rockfill study' needs a study file: rockfill study STUDY.prm");
-        Study st = read_study(file);
+        Study st = read_study(file, base);
+        // --set: after the study's own 'all variants' overrides
+        st.common.insert(st.common.end(), sets.begin(), sets.end());
         validate(st);
         if (jobs > 0)
           st.jobs = jobs;
