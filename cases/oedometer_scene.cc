@@ -236,40 +236,75 @@ namespace rockfill::cases
     return 2.0 * n / std::max(1u, specimen_.n_grains());
   }
 
+  OedometerScene::CellState
+  OedometerScene::cell_state() const
+  {
+    const auto &sim = specimen_.sim;
+    CellState   c;
+    c.height_m         = specimen_.gap();
+    c.width_m          = specimen_.width;
+    c.top_stress_Pa    = sim.walls[top_wall].stress();
+    c.bottom_stress_Pa = sim.walls[bottom_wall].stress();
+    // lateral stress over the specimen height, per thickness t = 1 m
+    c.lateral_stress_Pa = 0.5 *
+                          (sim.walls[left_wall].normal_force() +
+                           sim.walls[right_wall].normal_force()) /
+                          (c.height_m * dem::thickness_2d);
+    return c;
+  }
+
+  PipelineStage
+  OedometerScene::run_to_stress(
+    const std::string &name, const double target, const bool progress,
+    const std::function<void(dem::Simulation<2> &)>       &every_step,
+    const std::function<bool(const dem::Simulation<2> &)> &wants_record)
+  {
+    return cycle_to_stress(specimen_.sim, name, target, both_platens_, gain_, max_speed_,
+                           servo_response_, stress_tolerance_, ratio_tolerance_,
+                           max_stage_duration_, progress, every_step, wants_record);
+  }
+
+  std::vector<std::string>
+  OedometerScene::all_columns() const
+  {
+    auto c = columns;
+    for (const auto &e : extra_columns())
+      c.push_back(e);
+    return c;
+  }
+
   std::vector<double>
   OedometerScene::measure(const unsigned stage, const double target) const
   {
-    const auto  &sim = specimen_.sim;
-    const auto  &d   = sim.diagnostics();
-    const double h   = specimen_.gap();
-    const double W   = specimen_.width;
-    const double top = sim.walls[top_wall].stress();
-    const double bot = sim.walls[bottom_wall].stress();
-    // lateral stress over the specimen height, per thickness t = 1 m
-    const double lat = 0.5 *
-                       (sim.walls[left_wall].normal_force() +
-                        sim.walls[right_wall].normal_force()) /
-                       (h * dem::thickness_2d);
-    const auto  *b      = sim.bonds();
+    const auto     &sim  = specimen_.sim;
+    const auto     &d    = sim.diagnostics();
+    const CellState cell = cell_state();
+    const double    h    = cell.height_m;
+    const double    top  = cell.top_stress_Pa;
+    const double    lat  = cell.lateral_stress_Pa;
+    const auto     *b    = sim.bonds();
     const double broken = b ? 100.0 * (b->n_broken() - broken_at_start_) / b->size() : 0.0;
     // void ratio e = (A_cell - A_s)/A_s; solids = exo-disk (grain) area, the
     // paper's convention, and member-disk area
-    const double a_cell = W * h;
-    return {sim.time(),
-            static_cast<double>(stage),
-            target,
-            top,
-            bot,
-            (h0_ - h) / h0_,
-            (a_cell - exo_area_) / exo_area_,
-            (a_cell - member_area_) / member_area_,
-            lat,
-            top > 0 ? lat / top : 0.0,
-            broken,
-            fragments_ ? static_cast<double>(fragments_->n_fragments()) : std::nan(""),
-            grain_coordination(),
-            d.unbalanced_ratio,
-            d.kinetic_energy};
+    const double a_cell = cell.width_m * h;
+    std::vector<double> row = {
+      sim.time(),
+      static_cast<double>(stage),
+      target,
+      top,
+      cell.bottom_stress_Pa,
+      (h0_ - h) / h0_,
+      (a_cell - exo_area_) / exo_area_,
+      (a_cell - member_area_) / member_area_,
+      lat,
+      top > 0 ? lat / top : 0.0,
+      broken,
+      fragments_ ? static_cast<double>(fragments_->n_fragments()) : std::nan(""),
+      grain_coordination(),
+      d.unbalanced_ratio,
+      d.kinetic_energy};
+    measure_extra(row);
+    return row;
   }
 
   void
@@ -320,7 +355,8 @@ namespace rockfill::cases
     // --- test properties ----------------------------------------------------
     broken_at_start_ = sim.bonds()->n_broken();
     switch_to_test_properties();
-    h0_ = specimen_.gap();
+    setup_cell(ctx);
+    h0_ = cell_state().height_m;
     if (grains_.track_fragments)
       {
         fragments_ = std::make_unique<dem::FragmentTracker>(sim.particles, sim.bonds(),
@@ -332,10 +368,11 @@ namespace rockfill::cases
       }
     sim.request_diagnostics();
     sim.step();
-    const double e0 = (specimen_.width * specimen_.gap() - exo_area_) / exo_area_;
+    const CellState cell0 = cell_state();
+    const double    e0    = (cell0.width_m * cell0.height_m - exo_area_) / exo_area_;
     specimen_json.set("initial_void_ratio", e0);
     specimen_json.set("initial_void_ratio_members",
-                      (specimen_.width * specimen_.gap() - member_area_) / member_area_);
+                      (cell0.width_m * cell0.height_m - member_area_) / member_area_);
     specimen_json.set("initial_height_m", h0_);
     Json &hum = ctx.results()["humidity"];
     hum.set("relative_humidity_percent", 100.0 * relative_humidity_);
@@ -343,7 +380,7 @@ namespace rockfill::cases
     hum.set("bond_stiffness_N_per_m", bond_stiffness_);
 
     // --- the loading schedule ------------------------------------------------
-    CsvTable       history(columns), stages(columns);
+    CsvTable       history(all_columns()), stages(all_columns());
     CsvTable       psd({"stage", "target_stress_Pa", "size_m", "mass_fraction_passing"});
     SnapshotSeries members("members"), contacts("contacts"), bonds("bonds"), walls("walls");
     auto           snapshot = [&]() {
@@ -360,6 +397,7 @@ namespace rockfill::cases
     };
     snapshot();
     stages.add_row(measure(0, specimen_p_.prep_stress));
+    on_stage_end(ctx, 0, specimen_p_.prep_stress);
     Json     &stage_json = ctx.summary["stages"] = Json::array();
     unsigned  peak_stage = 0;
     double    peak       = 0.0;
@@ -377,10 +415,8 @@ namespace rockfill::cases
         char name[64];
         std::snprintf(name, sizeof name, "stage %u: %.0f kPa", k + 1, target / 1e3);
         const auto t0 = Clock::now();
-        const auto st = cycle_to_stress(
-          sim, name, target, both_platens_, gain_, max_speed_, servo_response_,
-          stress_tolerance_,
-          ratio_tolerance_, max_stage_duration_, ctx.info.progress,
+        const auto st = run_to_stress(
+          name, target, ctx.info.progress,
           [&](dem::Simulation<2> &s) {
             history.add_row(measure(k + 1, target));
             next_record = s.time() + history_interval_;
@@ -403,6 +439,7 @@ namespace rockfill::cases
                              [&](std::ostream &o) { one.write(o); });
           }
         snapshot();
+        on_stage_end(ctx, k + 1, target);
         Json j = Json::object();
         j.set("stage", k + 1);
         j.set("target_stress_Pa", target);
@@ -495,6 +532,7 @@ namespace rockfill::cases
     Json &prof = ctx.summary["step_profile_s"];
     for (unsigned k = 0; k < dem::StepProfile::n_phases; ++k)
       prof.set(dem::StepProfile::name(k), sim.profile().seconds[k]);
+    finish(ctx, ctx.info.plots, peak_stage);
   }
 
   void
@@ -504,7 +542,8 @@ namespace rockfill::cases
     std::string msg;
     bool        ok = true;
     // loading and unloading branches of the history and of the stage ends
-    CsvTable load(columns), unload(columns), sload(columns), sunload(columns);
+    const auto columns = all_columns();
+    CsvTable   load(columns), unload(columns), sload(columns), sunload(columns);
     for (const auto &row : history.rows())
       (row[1] <= peak_stage ? load : unload).add_row(row);
     for (const auto &row : stages.rows())

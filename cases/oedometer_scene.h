@@ -11,6 +11,7 @@
 
 #include <dem/fragments.h>
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -39,7 +40,51 @@ namespace rockfill::cases
     void
     run(RunContext &context) override;
 
-  private:
+  protected:
+    /// What measure() reads from the cell: platen and lateral stresses
+    /// and the cell's current size.
+    struct CellState
+    {
+      double top_stress_Pa = 0.0, bottom_stress_Pa = 0.0, lateral_stress_Pa = 0.0;
+      double height_m = 0.0; ///< the platens' distance
+      double width_m  = 0.0; ///< the side walls' distance
+    };
+
+    // ---- hooks of a scene with other walls (the coupled oedometer) ------
+    /// builds the cell of the test after the test properties are in
+    /// (rigid: the specimen's walls are the cell; nothing to do)
+    virtual void
+    setup_cell(RunContext &)
+    {}
+    /// the platen stresses, the lateral stress and the cell size now
+    virtual CellState
+    cell_state() const;
+    /// runs one loading stage to `target` (rigid: cycle_to_stress)
+    virtual PipelineStage
+    run_to_stress(const std::string &name, double target, bool progress,
+                  const std::function<void(dem::Simulation<2> &)>       &every_step,
+                  const std::function<bool(const dem::Simulation<2> &)> &wants_record);
+    /// history columns after the common ones, and their values now
+    virtual std::vector<std::string>
+    extra_columns() const
+    {
+      return {};
+    }
+    virtual void
+    measure_extra(std::vector<double> &) const
+    {}
+    /// called after the snapshot of stage 0 and of every stage end
+    virtual void
+    on_stage_end(RunContext &, unsigned /*stage*/, double /*target*/)
+    {}
+    /// called after the common outputs and results are written
+    virtual void
+    finish(RunContext &, bool /*plots*/, unsigned /*peak_stage*/)
+    {}
+
+    /// the common history columns and the extra ones
+    std::vector<std::string>
+    all_columns() const;
     /// switches the test properties in (after the specimen is made)
     void
     switch_to_test_properties();
