@@ -9,6 +9,7 @@ add_library(rockfill_cases STATIC
   grain_parameters.cc
   humidity.cc
   json.cc
+  oedometer_coupled_scene.cc
   oedometer_scene.cc
   output_folder.cc
   plot.cc
@@ -21,7 +22,9 @@ add_library(rockfill_cases STATIC
   weibull_command.cc
 )
 target_include_directories(rockfill_cases PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(rockfill_cases PUBLIC rockfill_dem)
+# rockfill_coupling brings fem/ (deal.II, PETSc); only the coupled scene
+# creates FE bodies or initialises MPI/PETSc
+target_link_libraries(rockfill_cases PUBLIC rockfill_dem rockfill_coupling)
 rockfill_use_dealii(rockfill_cases)
 target_compile_definitions(rockfill_cases PRIVATE
   ROCKFILL_VERSION="${PROJECT_VERSION}" ROCKFILL_GIT="${ROCKFILL_GIT}")

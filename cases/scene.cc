@@ -4,6 +4,7 @@
 #include "box_scene.h"
 #include "crushing_campaign.h"
 #include "crushing_scene.h"
+#include "oedometer_coupled_scene.h"
 #include "oedometer_scene.h"
 #include "input_error.h"
 
@@ -23,7 +24,7 @@ namespace rockfill::cases
   std::vector<std::string>
   scene_types()
   {
-    return {"box", "crushing", "crushing campaign", "oedometer"};
+    return {"box", "crushing", "crushing campaign", "oedometer", "oedometer coupled"};
   }
 
   std::unique_ptr<Scene>
@@ -37,6 +38,8 @@ namespace rockfill::cases
       return std::make_unique<CrushingCampaignScene>();
     if (type == "oedometer")
       return std::make_unique<OedometerScene>();
+    if (type == "oedometer coupled")
+      return std::make_unique<OedometerCoupledScene>();
     std::string allowed;
     for (const auto &t : scene_types())
       allowed += (allowed.empty() ? "" : "|") + t;
