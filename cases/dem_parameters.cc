@@ -73,6 +73,10 @@ namespace rockfill::cases
                       "Verlet skin of the neighbour lists (m); 0 = 20 % of "
                       "the mean member radius. Lists are rebuilt when a "
                       "member moved more than half the skin.");
+    prm.declare_entry("allow supercritical time step", "false", Patterns::Bool(),
+                      "Stability tests only: use 'time step' even when it is "
+                      "above the critical one, instead of refusing it; the "
+                      "watchdog then stops the unstable run (status failed)");
     prm.leave_subsection();
   }
 
@@ -85,6 +89,7 @@ namespace rockfill::cases
     local_damping = prm.get_double("local damping");
     gravity       = prm.get_double("gravity");
     skin          = prm.get_double("neighbor skin");
+    allow_supercritical = prm.get_bool("allow supercritical time step");
     prm.leave_subsection();
   }
 
@@ -97,6 +102,7 @@ namespace rockfill::cases
     s.skin          = skin;
     s.time_step     = time_step;
     s.safety_factor = safety_factor;
+    s.allow_supercritical_step = allow_supercritical;
     return s;
   }
 } // namespace rockfill::cases

@@ -45,6 +45,7 @@ namespace rockfill::cases
     double local_damping = 0.7;
     double gravity       = 9.81; ///< m/s^2, along -y
     double skin          = 0.0;  ///< m; 0 = automatic
+    bool   allow_supercritical = false; ///< stability tests only
 
     static void
     declare(dealii::ParameterHandler &prm);

@@ -35,6 +35,22 @@ namespace rockfill::dem
         settings.skin = 0.2 * sum / particles.n_members();
       }
     neighbors_.set_skin(settings.skin);
+    // no domain given but the walls close a polygon (a box, a cell): the
+    // domain is their bounding box grown by half its size on every side,
+    // room for moving platens; a member beyond it went through a wall
+    const bool no_box = !(watchdog.lo.array() < watchdog.hi.array()).all();
+    if (no_box && walls_closed())
+      {
+        Vec<dim> lo = walls.front().a, hi = walls.front().a;
+        for (const auto &w : walls)
+          {
+            lo = lo.cwiseMin(w.a).cwiseMin(w.b);
+            hi = hi.cwiseMax(w.a).cwiseMax(w.b);
+          }
+        const double margin = 0.5 * (hi - lo).maxCoeff();
+        watchdog.lo         = lo.array() - margin;
+        watchdog.hi         = hi.array() + margin;
+      }
     particles.update_members();
     initialised_ = true;
     rebuild();
@@ -60,14 +76,62 @@ namespace rockfill::dem
   }
 
   template <int dim>
+  bool
+  Simulation<dim>::walls_closed() const
+  {
+    if (walls.size() < 3)
+      return false;
+    double size = 0.0;
+    for (const auto &w : walls)
+      size = std::max(size, w.length());
+    for (std::size_t k = 0; k < walls.size(); ++k)
+      if ((walls[k].b - walls[(k + 1) % walls.size()].a).norm() > 1e-9 * size)
+        return false;
+    return true;
+  }
+
+  template <int dim>
+  void
+  Simulation<dim>::record_step_properties()
+  {
+    step_properties_ = {contact.kn, contact.ks, contact.damping_n, contact.damping_s,
+                        particles.mass_scale};
+    for (const auto &w : walls)
+      step_properties_.insert(step_properties_.end(),
+                              {w.kn, w.ks, w.damping_n, w.damping_s});
+  }
+
+  template <int dim>
+  bool
+  Simulation<dim>::step_properties_changed() const
+  {
+    if (step_properties_.size() != 5 + 4 * walls.size())
+      return true;
+    if (step_properties_[0] != contact.kn || step_properties_[1] != contact.ks ||
+        step_properties_[2] != contact.damping_n ||
+        step_properties_[3] != contact.damping_s ||
+        step_properties_[4] != particles.mass_scale)
+      return true;
+    for (std::size_t k = 0; k < walls.size(); ++k)
+      {
+        const double *v = &step_properties_[5 + 4 * k];
+        if (v[0] != walls[k].kn || v[1] != walls[k].ks || v[2] != walls[k].damping_n ||
+            v[3] != walls[k].damping_s)
+          return true;
+      }
+    return false;
+  }
+
+  template <int dim>
   void
   Simulation<dim>::update_time_step()
   {
+    record_step_properties();
     critical_ =
       critical_time_step(particles, neighbors_, walls, contact, bonds_.get());
     if (settings.time_step > 0.0)
       {
-        if (settings.time_step > critical_.dt)
+        if (settings.time_step > critical_.dt && !settings.allow_supercritical_step)
           {
             std::ostringstream msg;
             msg << "time step " << settings.time_step
@@ -96,7 +160,7 @@ namespace rockfill::dem
 
   template <int dim>
   void
-  Simulation<dim>::check_watchdog() const
+  Simulation<dim>::check_watchdog()
   {
     std::ostringstream msg;
     msg.precision(4);
@@ -110,6 +174,30 @@ namespace rockfill::dem
               << " s; use a smaller time step or safety factor";
           throw SimulationError(msg.str());
         }
+    // kinetic energy (inertial masses): sustained exponential growth
+    if (watchdog.ke_growth > 0.0)
+      {
+        double ke = 0.0;
+        for (unsigned b = 0; b < p.n_bodies(); ++b)
+          ke += 0.5 * p.mass_scale *
+                (p.mass[b] * p.v[b].squaredNorm() + p.inertia[b] * p.w[b] * p.w[b]);
+        const bool grew = watchdog_ke_ > 0.0 && ke > watchdog.ke_floor &&
+                          ke > watchdog.ke_growth * watchdog_ke_;
+        ke_streak_ = grew ? ke_streak_ + 1 : 0;
+        if (ke_streak_ >= std::max(1u, watchdog.ke_checks))
+          {
+            msg << "kinetic energy blow-up: " << ke << " J at step " << n_steps_
+                << " (t = " << time_ << " s), more than " << watchdog.ke_growth
+                << " times the previous check's, " << ke_streak_
+                << " checks in a row (every " << watchdog.interval
+                << " steps): the integration is unstable; time step " << dt_
+                << " s, critical " << critical_.dt
+                << " s; use a smaller time step or safety factor (or stiffer "
+                << "damping), and do not force a step above the critical one";
+            throw SimulationError(msg.str());
+          }
+        watchdog_ke_ = ke;
+      }
     const bool box = (watchdog.lo.array() < watchdog.hi.array()).all();
     if (box)
       for (unsigned m = 0; m < p.n_members(); ++m)
@@ -118,9 +206,12 @@ namespace rockfill::dem
           {
             msg << "member " << m << " (body " << p.body[m] << ") left the domain at step "
                 << n_steps_ << " (t = " << time_ << " s): position (" << p.mx[m].transpose()
-                << ") m, velocity (" << p.mv[m].transpose() << ") m/s; it was pushed "
+                << ") m, velocity (" << p.mv[m].transpose() << ") m/s, domain (" << watchdog.lo.transpose() << ") to ("
+                << watchdog.hi.transpose() << ") m; it was pushed "
                 << "through a wall or ejected by an overlap: make the walls stiffer "
-                << "(wall kn against contact kn), the time step smaller, or the loading slower";
+                << "(wall kn against contact kn), the time step smaller (time step "
+                << dt_ << " s, critical " << critical_.dt
+                << " s), or the loading slower";
             throw SimulationError(msg.str());
           }
     // overlaps beyond the allowed fraction of the smaller radius
@@ -173,6 +264,10 @@ namespace rockfill::dem
     const bool diag = want_diagnostics_;
 
     auto t0 = Clock::now();
+    // stiffer contacts or walls, or lighter masses, set in since the last
+    // critical step (e.g. the preparation-to-test switch): a new step now
+    if (step_properties_changed())
+      properties_changed();
     if (neighbors_.needs_rebuild(particles, walls))
       rebuild();
     profile_.seconds[StepProfile::neighbor_search] += seconds_since(t0);

@@ -37,15 +37,25 @@ namespace rockfill::dem
     /// fixed step (s); 0 = automatic: safety_factor x critical step
     double   time_step     = 0.0;
     double   safety_factor = 0.8;
+    /// stability tests only: use a fixed time_step even above the
+    /// critical one (the watchdog then has to stop the run)
+    bool     allow_supercritical_step = false;
   };
 
   /**
    * @brief The watchdog of the time loop: every `interval` steps it checks
    * that positions and velocities are finite, that no member left the
-   * domain box [lo, hi] (if one is set, lo < hi), and that no overlap
+   * domain box [lo, hi] (if one is set, lo < hi; if not and the walls
+   * close a polygon, initialise() sets their bounding box grown by half
+   * its size on every side), and that no overlap
    * (member-member or member-wall) exceeds max_overlap x the smaller
-   * radius; on a violation the run stops with a SimulationError naming
-   * the cause, where, when, and the remedy.
+   * radius, and that the kinetic energy does not blow up: growth by more
+   * than ke_growth times from one check to the next, ke_checks checks in
+   * a row, above ke_floor J. Physical transients from rest grow like a
+   * power of time (free fall: ratios 4, 2.25, 1.8, ...); only the
+   * exponential growth of an unstable integration keeps a ratio of 100 per
+   * check. On a violation the run stops with a SimulationError naming the
+   * cause, where, when, and the remedy.
    */
   template <int dim>
   struct Watchdog
@@ -55,6 +65,9 @@ namespace rockfill::dem
     Vec<dim> lo          = Vec<dim>::Zero();
     Vec<dim> hi          = Vec<dim>::Zero();
     double   max_overlap = 0.5;
+    double   ke_growth   = 100.0; ///< 0 = no kinetic-energy check
+    unsigned ke_checks   = 3;
+    double   ke_floor    = 0.0; ///< J
   };
 
   /// Whole-model quantities of the last step that computed diagnostics.
@@ -193,7 +206,9 @@ namespace rockfill::dem
 
     /// Call after changing contact or wall stiffness, damping or masses:
     /// the automatic time step is recomputed from scratch (it otherwise
-    /// only decreases, see update_time_step()).
+    /// only decreases, see update_time_step()). A change of `contact`,
+    /// of a wall's kn, ks or damping or of particles.mass_scale is also
+    /// detected by step() itself (bond stiffnesses are not).
     void
     properties_changed();
 
@@ -243,7 +258,7 @@ namespace rockfill::dem
 
   private:
     void
-    check_watchdog() const;
+    check_watchdog();
     void
     rebuild();
     void
@@ -262,5 +277,17 @@ namespace rockfill::dem
     bool              want_diagnostics_ = false;
     bool              initialised_      = false;
     bool              reset_time_step_  = true;
+    /// contact, wall and mass-scale values of the last critical step:
+    /// a change is detected at the next step (properties_changed())
+    std::vector<double> step_properties_;
+    void
+    record_step_properties();
+    /// the walls form a closed polygon (each ends where the next begins)
+    bool
+    walls_closed() const;
+    bool
+    step_properties_changed() const;
+    double            watchdog_ke_      = -1.0; ///< J at the last check
+    unsigned          ke_streak_        = 0;    ///< growths in a row
   };
 } // namespace rockfill::dem
