@@ -139,7 +139,7 @@ namespace rockfill::cases
     p_.contact.parse(prm);
     p_.integration.parse(prm);
     p_.wall.parse(prm, "walls");
-    p_.grains.parse(prm);
+    errors.collect([&] { p_.grains.parse(prm); });
 
     prm.enter_subsection("box");
     p_.width  = prm.get_double("width");
@@ -184,6 +184,26 @@ namespace rockfill::cases
       errors.add("packing/minimum radius = " + std::to_string(p_.r_min) +
                  " is larger than packing/maximum radius = " +
                  std::to_string(p_.r_max));
+    if (2.0 * p_.r_max >= p_.width)
+      errors.add("packing/maximum radius = " + std::to_string(p_.r_max) +
+                 " m: a disk of that radius is not narrower than box/width = " +
+                 std::to_string(p_.width) + " m; allowed: 2 r_max < width");
+    if (p_.source == "random" && p_.height > 0.0)
+      {
+        // the disks' area, each at least pi r_min^2 t, against the region
+        // they are placed in: a random (non-overlapping) placement in 2D
+        // cannot exceed the densest random packing of disks, about 0.82
+        // (Berryman 1983); above it no placement can succeed
+        const double fill   = p_.fill_height > 0 ? p_.fill_height : p_.height;
+        const double solids = p_.n_disks * M_PI * p_.r_min * p_.r_min;
+        const double region = p_.width * fill;
+        if (solids > 0.82 * region)
+          errors.add("packing/number of disks = " + std::to_string(p_.n_disks) +
+                     ": even at packing/minimum radius they cover " +
+                     std::to_string(solids / region) +
+                     " of the box/width x fill height region; allowed: at most "
+                     "0.82 (random close packing of disks)");
+      }
     if (p_.source == "file" && p_.file.empty())
       errors.add("packing/file is empty but packing/source = file");
     if (p_.source == "random" && p_.height == 0.0)

@@ -64,8 +64,7 @@ namespace rockfill::cases
     contact.parse(prm);
     platen.parse(prm, "platens");
     integration.parse(prm);
-    grains.parse(prm);
-    grains.enabled = true;
+    grains.parse(prm, true);
     prm.enter_subsection("crushing");
     density          = prm.get_double("density");
     platen_speed     = prm.get_double("platen speed");

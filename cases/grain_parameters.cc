@@ -59,7 +59,7 @@ namespace rockfill::cases
   }
 
   void
-  GrainSceneParameters::parse(ParameterHandler &prm)
+  GrainSceneParameters::parse(ParameterHandler &prm, const bool always_enabled)
   {
     prm.enter_subsection("grains");
     enabled                  = prm.get_bool("enabled");
@@ -77,7 +77,22 @@ namespace rockfill::cases
     distribution             = prm.get("strength distribution");
     spread                   = prm.get_double("strength spread");
     prm.leave_subsection();
+    if (always_enabled)
+      enabled = true;
     ErrorList errors;
+    // hexagonal packing of members of radius rR in the exo-disk of radius
+    // R: the first ring of six sits at distance 2rR, inside for 3r <= 1; a
+    // larger ratio leaves one member, a grain that cannot break
+    if (enabled)
+      {
+        const auto n = dem::hexagonal_packing_in_circle(1.0, builder.member_ratio).size();
+        if (n < 2)
+          errors.add("grains/member radius ratio = " +
+                     std::to_string(builder.member_ratio) + " gives " +
+                     std::to_string(n) +
+                     " member per grain (nothing to bond); allowed: at most "
+                     "1/3 (7 members), 0.2 gives 19");
+      }
     if (enabled && normal_stiffness <= 0.0)
       errors.add("grains/bond normal stiffness must be > 0");
     if (distribution == "weibull" && spread <= 0.0)

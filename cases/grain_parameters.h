@@ -38,8 +38,10 @@ namespace rockfill::cases
 
     static void
     declare(dealii::ParameterHandler &prm);
+    /// Reads the subsection; `always_enabled` (scenes whose grains are
+    /// always crushable) sets `enabled` before the cross-checks.
     void
-    parse(dealii::ParameterHandler &prm);
+    parse(dealii::ParameterHandler &prm, bool always_enabled = false);
 
     /// Bond properties for a bond of radius R (stiffness per area).
     dem::BondProperties

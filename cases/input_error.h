@@ -50,6 +50,22 @@ namespace rockfill::cases
       return lines_.empty();
     }
 
+    /// Runs `f`; the lines of an InputError it throws join this list
+    /// (so that one pass reports the errors of every subsection).
+    template <typename F>
+    void
+    collect(F &&f)
+    {
+      try
+        {
+          f();
+        }
+      catch (const InputError &e)
+        {
+          lines_.insert(lines_.end(), e.lines().begin(), e.lines().end());
+        }
+    }
+
     void
     throw_if_any() const
     {

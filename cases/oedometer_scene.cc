@@ -45,6 +45,63 @@ namespace rockfill::cases
       return v;
     }
 
+    /// The schedule's order: strictly rising to its peak (loading), then
+    /// strictly falling (unloading); chain stresses are loading stages;
+    /// the grains' area (each at least pi d_min^2/4) below the densest
+    /// random packing of disks, about 0.82 of the cell (Berryman 1983).
+    void
+    check_schedule_and_specimen(const std::vector<double>   &stresses,
+                                const std::vector<double>   &chains,
+                                const SpecimenParameters    &sp,
+                                ErrorList                   &errors)
+    {
+      std::size_t peak = 0;
+      for (std::size_t k = 0; k < stresses.size(); ++k)
+        if (stresses[k] > stresses[peak])
+          peak = k;
+      for (std::size_t k = 1; k < stresses.size(); ++k)
+        {
+          const bool rising = k <= peak;
+          if (rising ? !(stresses[k] > stresses[k - 1]) : !(stresses[k] < stresses[k - 1]))
+            {
+              std::ostringstream m;
+              m << "loading/stresses: stage " << k + 1 << " = " << stresses[k]
+                << " Pa after " << stresses[k - 1] << " Pa is out of order; allowed: "
+                << "strictly rising to the peak " << stresses[peak]
+                << " Pa (loading), then strictly falling (unloading)";
+              errors.add(m.str());
+              break;
+            }
+        }
+      for (const double c : chains)
+        {
+          bool found = false;
+          for (std::size_t k = 0; k <= peak && k < stresses.size(); ++k)
+            found = found || std::abs(c - stresses[k]) <= 1e-9 * c;
+          if (!found)
+            {
+              std::ostringstream m;
+              m << "loading/chain stresses: " << c
+                << " Pa is not a loading stage of loading/stresses";
+              errors.add(m.str());
+            }
+        }
+      if (sp.source == "generate")
+        {
+          const double solids = sp.n_grains * M_PI * 0.25 * sp.d_min * sp.d_min;
+          const double cell   = sp.width * sp.height;
+          if (solids > 0.82 * cell)
+            {
+              std::ostringstream m;
+              m << "specimen/number of grains = " << sp.n_grains
+                << ": even at specimen/minimum diameter they cover " << solids / cell
+                << " of the " << sp.width << " x " << sp.height
+                << " m cell; allowed: at most 0.82 (random close packing of disks)";
+              errors.add(m.str());
+            }
+        }
+    }
+
     const std::vector<std::string> columns = {
       "time_s",           "stage",          "target_stress_Pa",
       "top_stress_Pa",    "bottom_stress_Pa", "axial_strain",
@@ -125,8 +182,7 @@ namespace rockfill::cases
     integration_.parse(prm);
     contact_.parse(prm, "contact");
     walls_.parse(prm, "walls");
-    grains_.parse(prm);
-    grains_.enabled = true;
+    errors.collect([&] { grains_.parse(prm, true); });
     try
       {
         specimen_p_.parse(prm);
@@ -160,6 +216,7 @@ namespace rockfill::cases
 
     if (stresses_.empty())
       errors.add("loading/stresses: no stage given");
+    check_schedule_and_specimen(stresses_, chain_stresses_, specimen_p_, errors);
     for (const double s : stresses_)
       if (!(s > 0.0))
         errors.add("loading/stresses: " + std::to_string(s) + " Pa is not positive");

@@ -86,8 +86,12 @@ namespace rockfill::cases
         ++line_no;
         if (line.find_first_not_of(" \t\r") == std::string::npos)
           continue;
-        const auto   cells = split_csv(line);
         const std::string where = path + ":" + std::to_string(line_no);
+        for (const unsigned char c : line)
+          if (c == 0 || (c < 32 && c != '\t' && c != '\r'))
+            throw InputError(where + ": the line holds control characters (not a "
+                                     "text file)");
+        const auto   cells = split_csv(line);
         if (static_cast<int>(cells.size()) <= idx)
           throw InputError(where + ": the row has no value in column '" + column + "'");
         const std::string &cell = cells[idx];
