@@ -282,6 +282,18 @@ namespace rockfill::cases
       std::size_t              ref_index = 0;
     };
 
+    /// a CSV field: quoted (RFC 4180) if it holds a comma or a quote
+    std::string
+    csv_text(const std::string &s)
+    {
+      if (s.find_first_of(",\"") == std::string::npos)
+        return s;
+      std::string q = "\"";
+      for (const char c : s)
+        q += c == '"' ? std::string("\"\"") : std::string(1, c);
+      return q + "\"";
+    }
+
     std::string
     folder_name(const std::string &name)
     {
@@ -782,7 +794,8 @@ namespace rockfill::cases
         for (std::size_t k = 0; k < n; ++k)
           {
             const auto &v = st.variants[k];
-            o << v.name << "," << (v.ok ? "ok" : "failed") << "," << (k == st.ref_index)
+            o << csv_text(v.name) << "," << (v.ok ? "ok" : "failed") << ","
+              << (k == st.ref_index)
               << "," << v.run_total << "," << v.wall_clock << "," << v.error;
             for (const auto &m : measures)
               {
