@@ -3,6 +3,7 @@
 
 #include "input_error.h"
 #include "json.h"
+#include "run_control.h"
 #include "scene.h"
 #include "scene_file.h"
 #include "study.h"
@@ -55,7 +56,11 @@ namespace rockfill::cases
       "  --set P=V        overrides parameter P (path sub/sub/name) with V;\n"
       "                   may be repeated; applied after the scene file\n"
       "  --quiet          no progress line\n"
-      "Exit status: 0 ok, 1 run failed (see summary.json), 2 bad input.\n";
+      "  --force          write into an output folder that holds another\n"
+      "                   scene's results (they are removed)\n"
+      "Exit status: 0 ok, 1 run failed (see summary.json), 2 bad input,\n"
+      "128 + signal number when stopped by SIGINT or SIGTERM (summary.json\n"
+      "says interrupted).\n";
 
     std::string
     version_text()
@@ -71,6 +76,7 @@ namespace rockfill::cases
       std::string              output;
       std::vector<std::string> sets;
       bool                     quiet = false;
+      bool                     force = false;
       std::string              column, plotting = "mean rank";
     };
 
@@ -111,6 +117,8 @@ namespace rockfill::cases
             o.sets.push_back(a.substr(6));
           else if (a == "--quiet" && o.command == "run")
             o.quiet = true;
+          else if (a == "--force" && o.command == "run")
+            o.force = true;
           else if (a == "--help" || a == "-h")
             {
               o.command = "--help";
@@ -216,6 +224,10 @@ namespace rockfill::cases
       const double prepare_s =
         std::chrono::duration<double>(Clock::now() - t0).count();
 
+      // another scene's results are not overwritten without --force
+      if (!info.mpi_worker)
+        OutputFolder::check_reusable(out_dir, info.name, s.type, o.force);
+
       // --- from here on, things are written ----------------------------
       std::unique_ptr<OutputFolder> folder_ptr;
       try
@@ -227,6 +239,7 @@ namespace rockfill::cases
           throw InputError(std::string("--output/output directory: ") + e.what());
         }
       OutputFolder &folder = *folder_ptr;
+      folder.clear_earlier_results();
       Json         summary = Json::object();
       summary.set("program", "rockfill");
       summary.set("version", version_text());
@@ -253,10 +266,18 @@ namespace rockfill::cases
       int         status = 0;
       std::string reason;
       RunContext  ctx{folder, summary, info};
+      install_stop_handlers();
       try
         {
           s.scene->run(ctx);
           summary.set("status", "ok");
+        }
+      catch (const StopRequested &e)
+        {
+          reason = e.what();
+          summary.set("status", "interrupted");
+          summary.set("reason", reason);
+          status = 128 + e.signal;
         }
       catch (const dem::SimulationError &e)
         {
@@ -279,7 +300,8 @@ namespace rockfill::cases
 
       if (info.mpi_worker)
         return status;
-      std::cout << "rockfill: run " << (status == 0 ? "ok" : "FAILED")
+      std::cout << "rockfill: run "
+                << (status == 0 ? "ok" : status > 128 ? "INTERRUPTED" : "FAILED")
                 << "; results in " << folder.path() << "/\n";
       if (status != 0)
         std::cout << "rockfill: reason: " << reason << "\n";

@@ -3,6 +3,7 @@
 
 #include "input_error.h"
 #include "plot.h"
+#include "run_control.h"
 
 #include <mpi.h>
 
@@ -245,7 +246,7 @@ namespace rockfill::cases
       for (;;)
         {
           const unsigned j = next.fetch_add(1);
-          if (j >= mine.size())
+          if (j >= mine.size() || stop_signal != 0)
             return;
           Test &t = tests[mine[j]];
           try
@@ -264,6 +265,8 @@ namespace rockfill::cases
       pool.emplace_back(worker);
     for (auto &th : pool)
       th.join();
+    // SIGINT/SIGTERM: the tests under way stopped, none was started after
+    throw_if_stop_requested();
 
     if (size > 1)
       {

@@ -2,6 +2,7 @@
 #include "crushing_test.h"
 
 #include "input_error.h"
+#include "run_control.h"
 
 #include <dem/fragments.h>
 #include <dem/grain_builder.h>
@@ -177,6 +178,7 @@ namespace rockfill::cases
     for (;;)
       {
         sim.step();
+        throw_if_stop_requested(); // SIGINT/SIGTERM: the CLI ends the run
         const double travel = sim.walls[0].displacement.y();
         const double force  = sim.walls[1].normal_force();
         if (!std::isfinite(force) || !std::isfinite(sim.particles.x[0].x()))

@@ -1,7 +1,12 @@
 // Output folder, CSV tables and snapshot series.
 #include "output_folder.h"
 
+#include "input_error.h"
+
 #include <dem/vtk_writer.h>
+
+#include <boost/property_tree/json_parser.hpp>
+#include <boost/property_tree/ptree.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -23,6 +28,69 @@ namespace rockfill::cases
     if (ec)
       throw std::runtime_error("cannot create the output folder '" + path_ +
                                "': " + ec.message());
+  }
+
+  void
+  OutputFolder::check_reusable(const std::string &path,
+                               const std::string &scene_name,
+                               const std::string &scene_type,
+                               const bool         force)
+  {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (force || !fs::exists(path, ec))
+      return;
+    if (!fs::is_directory(path, ec))
+      throw InputError("output folder '" + path + "' exists and is not a folder");
+    if (fs::is_empty(path, ec))
+      return;
+    const fs::path summary = fs::path(path) / "summary.json";
+    if (!fs::exists(summary, ec))
+      throw InputError("output folder '" + path +
+                       "' holds files but no summary.json (not a rockfill run's "
+                       "results); use --force to write into it anyway, or another "
+                       "--output");
+    std::string name, type;
+    try
+      {
+        boost::property_tree::ptree tree;
+        boost::property_tree::read_json(summary.string(), tree);
+        name = tree.get<std::string>("scene.name", "");
+        type = tree.get<std::string>("scene.type", "");
+      }
+    catch (const std::exception &)
+      {
+        throw InputError("output folder '" + path +
+                         "': its summary.json cannot be read; use --force to "
+                         "overwrite the folder, or another --output");
+      }
+    if (name != scene_name || type != scene_type)
+      throw InputError("output folder '" + path + "' holds the results of scene '" +
+                       name + "' (type " + type + "), not of '" + scene_name +
+                       "' (type " + scene_type +
+                       "); use --force to overwrite them, or another --output");
+  }
+
+  void
+  OutputFolder::clear_earlier_results()
+  {
+    namespace fs = std::filesystem;
+    if (!enabled_)
+      return;
+    static const char *kinds[] = {".csv", ".vtu", ".pvd", ".png",
+                                  ".gp",  ".tmp", ".ckpt"};
+    std::error_code ec;
+    for (const auto &e : fs::directory_iterator(path_, ec))
+      {
+        if (!e.is_regular_file())
+          continue;
+        const std::string ext  = e.path().extension().string();
+        bool              kind = e.path().filename() == "summary.json";
+        for (const char *k : kinds)
+          kind = kind || ext == k;
+        if (kind)
+          fs::remove(e.path(), ec);
+      }
   }
 
   std::string

@@ -28,6 +28,23 @@ namespace rockfill::cases
       return path_;
     }
 
+    /**
+     * @brief Refuses (InputError) a folder that holds another run's
+     * results: a summary.json of another scene (name or type), or files
+     * without a summary.json; `force` allows it. Writes nothing.
+     */
+    static void
+    check_reusable(const std::string &path,
+                   const std::string &scene_name,
+                   const std::string &scene_type,
+                   bool               force);
+
+    /// Removes the result files of an earlier run (summary.json, CSV,
+    /// VTU/PVD, PNG, gnuplot scripts, checkpoints, temporaries) so that a
+    /// new run's folder never mixes with an old one's. Other files stay.
+    void
+    clear_earlier_results();
+
     /// Full path of a file in the folder.
     std::string
     file(const std::string &name) const;

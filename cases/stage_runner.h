@@ -4,6 +4,7 @@
 
 #include "json.h"
 #include "progress.h"
+#include "run_control.h"
 
 #include <dem/simulation.h>
 
@@ -96,6 +97,7 @@ namespace rockfill::cases
         ++out.steps;
         if (rec)
           record(sim);
+        throw_if_stop_requested(); // SIGINT/SIGTERM: the CLI ends the run
         if (check && done(sim))
           {
             out.criterion_met = true;
