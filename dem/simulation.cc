@@ -265,11 +265,13 @@ namespace rockfill::dem
 
     auto t0 = Clock::now();
     // stiffer contacts or walls, or lighter masses, set in since the last
-    // critical step (e.g. the preparation-to-test switch): a new step now
-    if (step_properties_changed())
-      properties_changed();
+    // critical step (e.g. the preparation-to-test switch): a new step now,
+    // from the lists as rebuilt if they are due (members or walls added)
+    const bool changed = step_properties_changed();
     if (neighbors_.needs_rebuild(particles, walls))
       rebuild();
+    if (changed)
+      properties_changed();
     profile_.seconds[StepProfile::neighbor_search] += seconds_since(t0);
 
     t0 = Clock::now();
