@@ -96,11 +96,13 @@ namespace rockfill::cases
                       "oscillators, which local damping hardly damps (measured: "
                       "unbalanced forces 100 times a clump's weight after 0.2 s)");
     prm.declare_entry("preparation density scaling", "100", Patterns::Double(1.0, 1e8),
-                      "Inertial masses are this many times the real ones during "
-                      "preparation (density scaling for a quasi-static "
-                      "preparation: the time step grows by its square root; "
-                      "gravity keeps the real masses). The test uses "
-                      "loading/density scaling");
+                      "Inertial masses are this many times the real ones while "
+                      "the grains are cycled at the preparation stress (density "
+                      "scaling for a quasi-static preparation: the time step "
+                      "grows by its square root; gravity keeps the real masses, "
+                      "so settling under gravity takes sqrt(factor) times "
+                      "longer: the exo-disk stages, which settle, are not "
+                      "scaled). The test uses loading/density scaling");
     prm.declare_entry("preparation platen stiffness", "5e8", Patterns::Double(1.0, 1e16),
                       "Normal stiffness of the platens during preparation (N/m)");
     prm.declare_entry("preparation lateral wall stiffness", "5e7",
@@ -215,12 +217,36 @@ namespace rockfill::cases
     bot.motion   = dem::WallMotion::velocity;
     bot.velocity = dem::Vec<2>::Zero();
     bot.follows  = both ? static_cast<int>(top_wall) : -1;
+    // Servo and hold: the servo drives the platens until the stress is
+    // within half the tolerance, then they are held still while the
+    // specimen comes to rest (a servo that never stops keeps disturbing a
+    // light, stiff specimen: its unbalanced ratio then stalls far above
+    // the tolerance); if the held stress leaves the tolerance, the servo
+    // takes over again. The stage ends when, held, both criteria hold.
+    bool       held  = false;
+    const auto hold  = [&](const bool h) {
+      held       = h;
+      top.motion = h ? dem::WallMotion::velocity : dem::WallMotion::servo;
+      top.velocity.setZero();
+      bot.velocity.setZero();
+    };
     const auto out = run_stage(
       sim, name, StageLimits{max_duration, 0}, 200,
       "stress within tolerance and unbalanced ratio below tolerance",
       [&](const dem::Simulation<2> &s) {
-        return std::abs(s.walls[top_wall].stress() / stress - 1.0) < stol &&
-               s.diagnostics().unbalanced_ratio < rtol;
+        const double err = std::abs(s.walls[top_wall].stress() / stress - 1.0);
+        if (!held)
+          {
+            if (err < 0.5 * stol)
+              hold(true);
+            return false;
+          }
+        if (err >= stol)
+          {
+            hold(false);
+            return false;
+          }
+        return s.diagnostics().unbalanced_ratio < rtol;
       },
       [&](const dem::Simulation<2> &s) { return wants && wants(s); },
       [&](dem::Simulation<2> &s) {
@@ -375,8 +401,25 @@ namespace rockfill::cases
     // --- 3. the top platen onto the specimen, cycling to equilibrium at the
     //        preparation stress with the preparation properties (density
     //        scaled: not during the expansion, whose growth is not slow) ----
-    exo.particles.mass_scale = p.prep_density_scaling;
-    exo.properties_changed();
+    // --- 3a. settling under gravity, platens still: a frictionless packing
+    //         driven by a servo keeps compacting (creep), so it first comes
+    //         to rest on its own weight (skipped without gravity) -------------
+    if (exo.settings.gravity.squaredNorm() > 0.0)
+      {
+        const auto out = run_stage(
+          exo, "settle exo-disks under gravity", StageLimits{p.max_duration, 0}, 200,
+          "unbalanced ratio below tolerance",
+          [&](const dem::Simulation<2> &s) {
+            return s.diagnostics().n_contacts > 0 &&
+                   s.diagnostics().unbalanced_ratio < p.ratio_tolerance;
+          },
+          [](const dem::Simulation<2> &) { return false; },
+          [](dem::Simulation<2> &) {}, progress);
+        stages.push_back({"settle exo-disks under gravity", out.wall_seconds, out.steps,
+                          out.criterion_met, out.end_reason});
+        report(stages.back(), progress);
+      }
+
     {
       double y_max = 0.0;
       for (unsigned m = 0; m < exo.particles.n_members(); ++m)

@@ -143,9 +143,12 @@ namespace rockfill::cases
 
   /**
    * @brief Servo-controls the platens (the top one, and the bottom one if
-   * `both`) to `stress` and runs until the top and bottom stresses are
-   * within `stress_tolerance` of it and the unbalanced-force ratio below
-   * `ratio_tolerance`, or `max_duration` (simulated s). Checked every
+   * `both`, mirroring it) to `stress`; once the top stress is within half
+   * of `stress_tolerance` the platens are held still while the specimen
+   * comes to rest, and the servo takes over again if the held stress
+   * leaves the tolerance. Ends when, held, the top stress is within
+   * `stress_tolerance` and the unbalanced-force ratio below
+   * `ratio_tolerance`, or at `max_duration` (simulated s). Checked every
    * 200 steps. The lateral walls stay where they are.
    */
   PipelineStage
