@@ -116,9 +116,10 @@ namespace rockfill::dem
             mw[first] = w[b];
             continue;
           }
+        const auto turn = R::rotator(q[b]);
         for (unsigned m = first; m < last; ++m)
           {
-            const V arm = R::rotate(q[b], offset[m]);
+            const V arm = turn(offset[m]);
             mx[m]       = x[b] + arm;
             mv[m]       = v[b] + R::cross(w[b], arm); // v + w x r
             mw[m]       = w[b];

@@ -63,11 +63,28 @@ namespace rockfill::dem
       return Vec<2>(-n.y(), n.x());
     }
 
+    /// the rotation by one orientation, its cosine and sine computed
+    /// once for all the vectors it turns (a clump's members)
+    struct Rotator
+    {
+      double c, s;
+      Vec<2>
+      operator()(const Vec<2> &v) const
+      {
+        return Vec<2>(c * v.x() - s * v.y(), s * v.x() + c * v.y());
+      }
+    };
+
+    static Rotator
+    rotator(const Orientation theta)
+    {
+      return Rotator{std::cos(theta), std::sin(theta)};
+    }
+
     static Vec<2>
     rotate(const Orientation theta, const Vec<2> &v)
     {
-      const double c = std::cos(theta), s = std::sin(theta);
-      return Vec<2>(c * v.x() - s * v.y(), s * v.x() + c * v.y());
+      return rotator(theta)(v);
     }
 
     static constexpr Angular
