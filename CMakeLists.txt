@@ -12,9 +12,18 @@ endif()
 option(ROCKFILL_NATIVE "Optimise for the build machine (-march=native)" ON)
 option(ROCKFILL_TESTS "Build the Catch2 test suite" ON)
 option(ROCKFILL_WITH_COUPLING "Build coupling/ (needed by the coupled scenes)" ON)
+option(ROCKFILL_SANITIZE
+  "Build with AddressSanitizer and UndefinedBehaviorSanitizer (scripts/sanitize.sh)" OFF)
 
 # Warnings are part of the contract: -Wall -Wextra clean.
 add_compile_options(-Wall -Wextra)
+if(ROCKFILL_SANITIZE)
+  # every UB report is an error (no recovery); frame pointers for the
+  # stack traces; the libraries (deal.II, PETSc, MPI) are not instrumented
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 if(CMAKE_BUILD_TYPE STREQUAL "Release")
   add_compile_options(-O3)
   if(ROCKFILL_NATIVE)
@@ -24,7 +33,7 @@ endif()
 
 # --- dependencies (all Debian packages) -----------------------------------
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(Boost 1.74 REQUIRED)
+find_package(Boost 1.74 REQUIRED COMPONENTS serialization)
 find_package(deal.II 9.4 REQUIRED HINTS /usr/share/cmake/deal.II)
 if(NOT DEAL_II_WITH_PETSC OR NOT DEAL_II_WITH_MPI)
   message(FATAL_ERROR "rockfill needs deal.II built with PETSc and MPI")

@@ -2,6 +2,7 @@
 # testable alone (Eigen, Boost and the standard library only).
 add_library(rockfill_dem STATIC
   bond_set.cc
+  checkpoint.cc
   clump.cc
   contact_forces.cc
   fragments.cc
@@ -15,4 +16,4 @@ add_library(rockfill_dem STATIC
   vtk_writer.cc
 )
 target_include_directories(rockfill_dem PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(rockfill_dem PUBLIC Eigen3::Eigen Boost::boost)
+target_link_libraries(rockfill_dem PUBLIC Eigen3::Eigen Boost::boost Boost::serialization)

@@ -108,6 +108,11 @@ namespace rockfill::dem
 
     std::vector<unsigned> newly_broken;
 
+    /// Boost.Serialization of the complete state (dem/checkpoint.h).
+    template <class Archive>
+    void
+    serialize(Archive &ar, unsigned int version);
+
   private:
     unsigned long n_broken_ = 0;
   };

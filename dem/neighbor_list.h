@@ -87,6 +87,11 @@ namespace rockfill::dem
     std::vector<History>  shear;
     std::vector<WallPairs> wall_pairs; ///< one entry per wall
 
+    /// Boost.Serialization of the complete state (dem/checkpoint.h).
+    template <class Archive>
+    void
+    serialize(Archive &ar, unsigned int version);
+
   private:
     void
     build_member_pairs(const Particles<dim> &p);

@@ -256,6 +256,11 @@ namespace rockfill::dem
       return current_contacts(particles, neighbors_, contact);
     }
 
+    /// Boost.Serialization of the complete state (dem/checkpoint.h).
+    template <class Archive>
+    void
+    serialize(Archive &ar, unsigned int version);
+
   private:
     void
     check_watchdog();
