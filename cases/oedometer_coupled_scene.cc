@@ -163,7 +163,7 @@ namespace rockfill::cases
   }
 
   void
-  OedometerCoupledScene::setup_cell(RunContext &ctx)
+  OedometerCoupledScene::setup_cell(RunContext &)
   {
     // MPI and PETSc for the FE bodies: this scene only
     static int    argc   = 1;
@@ -284,7 +284,10 @@ namespace rockfill::cases
         }
     });
 
-    Json &cell = ctx.summary["cell"];
+    // kept and written in finish(): a new key of the summary now would
+    // invalidate the references to it that the common run() holds
+    Json &cell = cell_json_;
+    cell       = Json::object();
     cell.set("type", "four FE bodies (deal.II, plane strain), coupled");
     cell.set("coupling", coupler_->description());
     cell.set("youngs_modulus_Pa", ws_.youngs_modulus);
@@ -575,9 +578,10 @@ namespace rockfill::cases
     ctx.output.write("platen_profiles.csv",
                      [&](std::ostream &o) { platen_profiles_.write(o); });
 
-    const auto &st  = coupler_->statistics();
-    const auto  bal = coupler_->support_balance();
-    Json       &c   = ctx.summary["coupling"];
+    ctx.summary["cell"] = cell_json_;
+    const auto &st      = coupler_->statistics();
+    const auto  bal     = coupler_->support_balance();
+    Json       &c       = ctx.summary["coupling"];
     c.set("description", coupler_->description());
     c.set("exchange_interval", st.exchange_interval);
     c.set("relaxation", st.relaxation);

@@ -123,6 +123,7 @@ namespace rockfill::cases
     CsvTable              side_profiles_{std::vector<std::string>{}};
     CsvTable              platen_profiles_{std::vector<std::string>{}};
     std::set<std::string> vtu_written_;
+    Json                  cell_json_;
     unsigned long         steps_since_check_ = 0;
   };
 } // namespace rockfill::cases
