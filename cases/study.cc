@@ -643,7 +643,10 @@ namespace rockfill::cases
             {
               Variant          &v = st.variants[next];
               const std::string dir = (fs::path(out_dir) / "variants" / v.folder).string();
-              fs::create_directories(dir);
+              // the variant's folder is rockfill run's own (it refuses a
+              // folder with foreign files): the log and command go beside
+              const fs::path logs = fs::path(out_dir) / "logs";
+              fs::create_directories(logs);
               std::vector<std::string> args = {exe, "run", st.base_scene, "--output", dir,
                                                "--quiet"};
               auto add = [&](const Assignment &a) {
@@ -657,12 +660,12 @@ namespace rockfill::cases
               if (!st.plots)
                 args.insert(args.end(), {"--set", "output/plots=false"});
               {
-                std::ofstream cmd(fs::path(dir) / "command.txt");
+                std::ofstream cmd(logs / (v.folder + ".command.txt"));
                 for (const auto &a : args)
                   cmd << "'" << a << "' ";
                 cmd << "\n";
               }
-              running.push_back({spawn(args, (fs::path(dir) / "run.log").string()), next,
+              running.push_back({spawn(args, (logs / (v.folder + ".log")).string()), next,
                                  Clock::now()});
               ++next;
             }
@@ -702,7 +705,7 @@ namespace rockfill::cases
             {
               v.ok     = false;
               v.reason = "no readable summary.json (exit status " +
-                         std::to_string(v.exit_status) + "; see run.log)";
+                         std::to_string(v.exit_status) + "; see logs/" + v.folder + ".log)";
             }
         }
       const Variant &ref = st.variants[st.ref_index];
