@@ -4,9 +4,13 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/setup.sh"
-scene="$root/cases/box_demo.prm"
+# the main job: a small oedometer (30 grains) in deformable steel walls
+# (deal.II FE bodies coupled to the DEM); `--force` because results/demo is
+# the demo's own folder (an earlier demo of another scene may be there)
+scene="$root/cases/oedometer_coupled_small.prm"
 out="$root/results/demo"
-echo "demo: running $scene"
-"$root/build/rockfill" run "$scene" --output "$out"
-echo "demo: results in $out (summary.json, history.csv, ParaView: members.pvd contacts.pvd walls.pvd)"
+echo "demo: running $scene (a few minutes)"
+"$root/build/rockfill" run "$scene" --output "$out" --force
+echo "demo: results in $out (summary.json, history.csv, stages.csv, wall profiles;"
+echo "      ParaView: members.pvd contacts.pvd bonds.pvd and the FE walls' .pvd files)"
 echo "demo: plots: $(cd "$out" && ls ./*.png 2>/dev/null | tr '\n' ' ')"
