@@ -74,7 +74,10 @@ namespace rockfill::dem
       long long
       key(const long ix, const long iy) const
       {
-        return (static_cast<long long>(ix) << 32) ^ (iy & 0xffffffffLL);
+        // shift as unsigned: a left shift of a negative value is undefined
+        // (UBSan); the bits, and so the keys, are the same
+        return static_cast<long long>(static_cast<unsigned long long>(ix) << 32) ^
+               (iy & 0xffffffffLL);
       }
       long
       index(const double x) const
