@@ -586,19 +586,23 @@ namespace rockfill::cases
       if (!(s >> n))
         fail("bad grain count");
     }
-    sp.exo_radii.resize(n);
-    for (auto &r : sp.exo_radii)
+    // counts are not trusted for allocation: a truncated or corrupt file
+    // ends with "unexpected end of file", not with an allocation failure
+    sp.exo_radii.clear();
+    for (unsigned k = 0; k < n; ++k)
       {
-        auto s = next();
+        auto   s = next();
+        double r = 0.0;
         if (!(s >> r) || !(r > 0))
           fail("bad grain radius");
+        sp.exo_radii.push_back(r);
       }
     {
       auto s = keyword("bodies");
       if (!(s >> n))
         fail("bad body count");
     }
-    sp.body_grain.resize(n);
+    sp.body_grain.clear();
     for (unsigned b = 0; b < n; ++b)
       {
         auto        s = next();
@@ -607,16 +611,23 @@ namespace rockfill::cases
         unsigned    nm, g;
         if (!(s >> x.x() >> x.y() >> q >> v.x() >> v.y() >> w >> nm >> g) || nm == 0)
           fail("bad body line");
-        std::vector<dem::Vec<2>> off(nm);
-        std::vector<double>      r(nm);
+        if (g >= sp.exo_radii.size())
+          fail("body's grain " + std::to_string(g) + " is not one of the " +
+               std::to_string(sp.exo_radii.size()) + " grains");
+        std::vector<dem::Vec<2>> off;
+        std::vector<double>      r;
         for (unsigned m = 0; m < nm; ++m)
           {
-            auto t = next();
-            if (!(t >> off[m].x() >> off[m].y() >> r[m]) || !(r[m] > 0))
+            auto        t = next();
+            dem::Vec<2> o;
+            double      rm = 0.0;
+            if (!(t >> o.x() >> o.y() >> rm) || !(rm > 0))
               fail("bad member line");
+            off.push_back(o);
+            r.push_back(rm);
           }
         sp.sim.particles.add_body_state(x, q, v, w, off, r, sp.density);
-        sp.body_grain[b] = g;
+        sp.body_grain.push_back(g);
       }
     sp.sim.particles.update_members();
     {
@@ -637,6 +648,12 @@ namespace rockfill::cases
             if (!(s >> a >> b >> radius >> pr.kn >> pr.ks >> pr.tensile_strength >>
                   pr.shear_strength >> fn >> fs >> m >> state >> g))
               fail("bad bond line");
+            const unsigned nm = sp.sim.particles.n_members();
+            if (a >= nm || b >= nm || a == b)
+              fail("bond members " + std::to_string(a) + ", " + std::to_string(b) +
+                   " must be two different members of the " + std::to_string(nm));
+            if (g >= sp.exo_radii.size() || state < 0 || state > 2)
+              fail("bond grain or state out of range");
             const double rmin =
               std::min(sp.sim.particles.radius.at(a), sp.sim.particles.radius.at(b));
             pr.radius_multiplier = radius / rmin;
