@@ -456,13 +456,7 @@ namespace rockfill::cases
           std::max(left_->max_deflection(), right_->max_deflection()));
         return std::string(buf);
       });
-    PipelineStage st;
-    st.name          = name;
-    st.wall_seconds  = out.wall_seconds;
-    st.steps         = out.steps;
-    st.criterion_met = out.criterion_met;
-    st.note          = out.end_reason;
-    return st;
+    return PipelineStage::of(out);
   }
 
   std::vector<std::string>

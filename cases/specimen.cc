@@ -260,13 +260,7 @@ namespace rockfill::cases
                       sim.diagnostics().unbalanced_ratio);
         return std::string(buf);
       });
-    PipelineStage st;
-    st.name          = name;
-    st.wall_seconds  = out.wall_seconds;
-    st.steps         = out.steps;
-    st.criterion_met = out.criterion_met;
-    st.note          = out.end_reason;
-    return st;
+    return PipelineStage::of(out);
   }
 
   namespace
@@ -415,8 +409,7 @@ namespace rockfill::cases
           },
           [](const dem::Simulation<2> &) { return false; },
           [](dem::Simulation<2> &) {}, progress);
-        stages.push_back({"settle exo-disks under gravity", out.wall_seconds, out.steps,
-                          out.criterion_met, out.end_reason});
+        stages.push_back(PipelineStage::of(out));
         report(stages.back(), progress);
       }
 

@@ -4,6 +4,7 @@
 
 #include "dem_parameters.h"
 #include "grain_parameters.h"
+#include "stage_runner.h"
 
 #include <dem/simulation.h>
 
@@ -120,6 +121,13 @@ namespace rockfill::cases
     unsigned long steps        = 0;
     bool          criterion_met = true;
     std::string   note;
+
+    /// The record of a stage that run_stage() ran.
+    static PipelineStage
+    of(const StageOutcome &o)
+    {
+      return {o.name, o.wall_seconds, o.steps, o.criterion_met, o.end_reason};
+    }
   };
 
   /**
