@@ -1,6 +1,7 @@
 # cases/: scene files, case drivers, analysis and the rockfill executable.
 add_library(rockfill_cases STATIC
   box_scene.cc
+  checkpointing.cc
   cli.cc
   crushing_campaign.cc
   crushing_scene.cc

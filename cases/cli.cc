@@ -1,6 +1,7 @@
 // The rockfill command line.
 #include "cli.h"
 
+#include "checkpointing.h"
 #include "input_error.h"
 #include "json.h"
 #include "run_control.h"
@@ -12,6 +13,7 @@
 #include <dem/simulation.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -32,8 +34,15 @@ namespace rockfill::cases
     const char *usage_text =
       "Usage:\n"
       "  rockfill run SCENE.prm [--output DIR] [--set \"sub/param=value\"]...\n"
+      "                         [--checkpoint-every SECONDS] [--force] [--quiet]\n"
       "      Runs a scene; results go to DIR (default: output/directory, or\n"
       "      results/<scene name>): summary.json, CSV curves, PVD/VTU, PNG.\n"
+      "  rockfill resume DIR [--checkpoint-every SECONDS] [--quiet]\n"
+      "      Continues the run in DIR from DIR/checkpoint.ckpt (written when\n"
+      "      it was stopped by SIGINT/SIGTERM, or by --checkpoint-every) with\n"
+      "      the parameters saved in it, and writes the outputs of the whole\n"
+      "      run (single thread: the curves of an uninterrupted run, bit for\n"
+      "      bit). Scenes with checkpoints: oedometer.\n"
       "  rockfill print-parameters [SCENE.prm] [--set ...]\n"
       "      Prints every parameter of the scene's type with its value,\n"
       "      default, allowed values and documentation.\n"
@@ -58,9 +67,13 @@ namespace rockfill::cases
       "  --quiet          no progress line\n"
       "  --force          write into an output folder that holds another\n"
       "                   scene's results (they are removed)\n"
+      "  --checkpoint-every SECONDS\n"
+      "                   also write DIR/checkpoint.ckpt every SECONDS of wall\n"
+      "                   clock (scenes with checkpoints; others refuse it).\n"
+      "                   SIGINT/SIGTERM write one anyway\n"
       "Exit status: 0 ok, 1 run failed (see summary.json), 2 bad input,\n"
       "128 + signal number when stopped by SIGINT or SIGTERM (summary.json\n"
-      "says interrupted).\n";
+      "says interrupted and names the checkpoint to resume from).\n";
 
     std::string
     version_text()
@@ -77,6 +90,7 @@ namespace rockfill::cases
       std::vector<std::string> sets;
       bool                     quiet = false;
       bool                     force = false;
+      double                   checkpoint_every = 0.0; ///< 0: not given
       std::string              column, plotting = "mean rank";
     };
 
@@ -90,10 +104,11 @@ namespace rockfill::cases
       if (o.command == "--help" || o.command == "-h" || o.command == "--version")
         return o;
       if (o.command != "run" && o.command != "print-parameters" &&
-          o.command != "weibull")
+          o.command != "weibull" && o.command != "resume")
         throw InputError("unknown command '" + o.command +
-                         "'; allowed: run, print-parameters, weibull, --help, "
-                         "--version");
+                         "'; allowed: run, resume, print-parameters, weibull, "
+                         "study, --help, --version");
+      const bool resume = o.command == "resume";
       const bool weibull = o.command == "weibull";
       for (int k = 2; k < argc; ++k)
         {
@@ -103,7 +118,20 @@ namespace rockfill::cases
               throw InputError("option " + opt + " needs a value");
             return argv[++k];
           };
-          if (a == "--output" && o.command != "print-parameters")
+          if (a == "--checkpoint-every" && (o.command == "run" || resume))
+            {
+              const std::string v    = value(a);
+              char             *end  = nullptr;
+              const double      secs = std::strtod(v.c_str(), &end);
+              if (v.empty() || *end != '\0' || !(secs > 0.0) || !std::isfinite(secs))
+                throw InputError("--checkpoint-every = '" + v +
+                                 "': allowed: a number of wall-clock seconds > 0");
+              o.checkpoint_every = secs;
+            }
+          else if (resume && (a == "--output" || a == "--set" || a == "--force"))
+            throw InputError("option " + a + " is not allowed for 'resume': a "
+                             "resumed run keeps its folder and parameters");
+          else if (a == "--output" && o.command != "print-parameters")
             o.output = value(a);
           else if (a.rfind("--output=", 0) == 0 && o.command != "print-parameters")
             o.output = a.substr(9);
@@ -115,7 +143,7 @@ namespace rockfill::cases
             o.sets.push_back(value(a));
           else if (a.rfind("--set=", 0) == 0 && !weibull)
             o.sets.push_back(a.substr(6));
-          else if (a == "--quiet" && o.command == "run")
+          else if (a == "--quiet" && (o.command == "run" || resume))
             o.quiet = true;
           else if (a == "--force" && o.command == "run")
             o.force = true;
@@ -136,6 +164,9 @@ namespace rockfill::cases
       if (o.command == "run" && o.scene.empty())
         throw InputError("'rockfill run' needs a scene file: rockfill run "
                          "SCENE.prm");
+      if (resume && o.scene.empty())
+        throw InputError("'rockfill resume' needs the output folder of a stopped "
+                         "run: rockfill resume DIR");
       if (weibull && o.scene.empty())
         throw InputError("'rockfill weibull' needs a CSV file: rockfill weibull "
                          "FILE.csv [--column NAME]");
@@ -148,6 +179,7 @@ namespace rockfill::cases
       std::unique_ptr<Scene>   scene;
       dealii::ParameterHandler prm;
       std::string              type;
+      std::vector<Assignment>  assignments; ///< scene file, then --set
     };
 
     void
@@ -168,6 +200,7 @@ namespace rockfill::cases
       declare_common_parameters(s.prm);
       s.scene->declare_parameters(s.prm);
       apply_assignments(s.prm, a);
+      s.assignments = std::move(a);
     }
 
     int
@@ -184,6 +217,139 @@ namespace rockfill::cases
       return 0;
     }
 
+    /// The command line as one string (summary.json).
+    std::string
+    command_line(int argc, char **argv)
+    {
+      std::string cmdline;
+      for (int k = 0; k < argc; ++k)
+        cmdline += (k ? " " : "") + std::string(argv[k]);
+      return cmdline;
+    }
+
+    /**
+     * @brief Runs a prepared scene into `folder` (a new run or a resumed
+     * one, `ckpt` set for scenes with checkpoints): summary.json before
+     * and after, status and exit status, the list of files.
+     */
+    int
+    execute(LoadedScene &s, const SceneInfo &info, OutputFolder &folder, Json &summary,
+            Checkpointing *ckpt, const std::chrono::steady_clock::time_point t0,
+            const double prepare_s)
+    {
+      using Clock        = std::chrono::steady_clock;
+      auto write_summary = [&]() {
+        folder.write("summary.json", [&](std::ostream &out) {
+          summary.write(out);
+          out << "\n";
+        });
+      };
+      const std::string resume_command = "rockfill resume " + folder.path();
+      if (ckpt)
+        {
+          // each checkpoint is named in summary.json (still "running"): a
+          // run killed by SIGKILL can resume from the last one. The key
+          // exists before the scene runs: a key added later would move the
+          // members that the scene holds references to
+          summary["checkpoint"]; // null until the first checkpoint
+          ckpt->on_written = [&]() {
+            Json &c = summary["checkpoint"];
+            c.set("file", "checkpoint.ckpt");
+            c.set("written", ckpt->n_written());
+            c.set("resume", resume_command);
+            write_summary();
+          };
+        }
+      write_summary();
+
+      int         status = 0;
+      std::string reason;
+      RunContext  ctx{folder, summary, info};
+      install_stop_handlers();
+      try
+        {
+          s.scene->run(ctx);
+          summary.set("status", "ok");
+        }
+      catch (const StopRequested &e)
+        {
+          reason = e.what();
+          summary.set("status", "interrupted");
+          summary.set("reason", reason);
+          status = 128 + e.signal;
+        }
+      catch (const dem::SimulationError &e)
+        {
+          reason = e.what();
+          summary.set("status", "failed");
+          summary.set("reason", reason);
+          status = 1;
+        }
+      catch (const std::exception &e)
+        {
+          reason = std::string("error: ") + e.what();
+          summary.set("status", "failed");
+          summary.set("reason", reason);
+          status = 1;
+        }
+      if (ckpt)
+        {
+          set_active_checkpointing(nullptr);
+          ckpt->on_written = nullptr;
+          if (status == 0)
+            {
+              // a finished run needs no checkpoint
+              std::error_code ec;
+              std::filesystem::remove(ckpt->path(), ec);
+              summary.set("checkpoint", Json());
+            }
+        }
+      Json &t = summary["timings_s"];
+      t.set("prepare", prepare_s);
+      t.set("total", std::chrono::duration<double>(Clock::now() - t0).count());
+      write_summary();
+
+      if (info.mpi_worker)
+        return status;
+      std::cout << "rockfill: run "
+                << (status == 0 ? "ok" : status > 128 ? "INTERRUPTED" : "FAILED")
+                << "; results in " << folder.path() << "/\n";
+      if (status != 0)
+        std::cout << "rockfill: reason: " << reason << "\n";
+      if (status > 128 && ckpt && ckpt->n_written() > 0)
+        std::cout << "rockfill: checkpoint written; continue with: " << resume_command
+                  << "\n";
+      std::string plots, files;
+      for (const auto &f : folder.written())
+        {
+          if (f.size() > 4 && f.substr(f.size() - 4) == ".png")
+            plots += " " + f;
+          else if (f.find("_0") == std::string::npos &&
+                   f.substr(f.size() - 3) != ".gp")
+            files += " " + f;
+        }
+      std::cout << "rockfill: files:" << files << "\n";
+      if (!plots.empty())
+        std::cout << "rockfill: plots:" << plots << "\n";
+      return status;
+    }
+
+    /// The scene's checkpoints refuse --checkpoint-every if it has none.
+    void
+    check_checkpoint_option(const Options &o, const LoadedScene &s)
+    {
+      if (o.checkpoint_every > 0 && !s.scene->supports_checkpoints())
+        {
+          std::string with;
+          for (const auto &t : scene_types())
+            if (create_scene(t)->supports_checkpoints())
+              with += (with.empty() ? "" : ", ") + t;
+          throw InputError("--checkpoint-every: scene type '" + s.type +
+                           "' has no checkpoints (scene types with them: " + with +
+                           "); run it without --checkpoint-every");
+        }
+    }
+
     int
     run(const Options &o, int argc, char **argv)
     {
@@ -191,6 +357,7 @@ namespace rockfill::cases
       const auto t0 = Clock::now();
       LoadedScene s;
       load_scene(o, s);
+      check_checkpoint_option(o, s);
 
       SceneInfo info;
       info.file      = o.scene;
@@ -249,75 +416,88 @@ namespace rockfill::cases
       scene.set("name", info.name);
       scene.set("type", s.type);
       scene.set("seed", info.seed);
-      std::string cmdline;
-      for (int k = 0; k < argc; ++k)
-        cmdline += (k ? " " : "") + std::string(argv[k]);
-      summary.set("command", cmdline);
+      summary.set("command", command_line(argc, argv));
       summary.set("parameters", Json::raw(parameters_as_json(s.prm)));
       summary["warnings"] = Json::array();
-      auto write_summary = [&]() {
-        folder.write("summary.json", [&](std::ostream &out) {
-          summary.write(out);
-          out << "\n";
-        });
-      };
-      write_summary();
 
-      int         status = 0;
-      std::string reason;
-      RunContext  ctx{folder, summary, info};
-      install_stop_handlers();
-      try
+      // checkpoints: scenes that have them (a worker rank writes none)
+      std::unique_ptr<Checkpointing> ckpt;
+      if (s.scene->supports_checkpoints() && !info.mpi_worker)
         {
-          s.scene->run(ctx);
-          summary.set("status", "ok");
+          RunRecord r;
+          r.scene_type      = s.type;
+          r.scene_file      = o.scene;
+          r.scene_directory = std::filesystem::absolute(o.scene).parent_path().string();
+          r.scene_name      = info.name;
+          r.seed            = info.seed;
+          r.plots           = info.plots;
+          r.progress        = info.progress;
+          r.every_s         = o.checkpoint_every;
+          r.assignments     = s.assignments;
+          ckpt = std::make_unique<Checkpointing>(folder.file("checkpoint.ckpt"),
+                                                 std::move(r), summary);
+          ckpt->supported = true;
+          set_active_checkpointing(ckpt.get());
         }
-      catch (const StopRequested &e)
-        {
-          reason = e.what();
-          summary.set("status", "interrupted");
-          summary.set("reason", reason);
-          status = 128 + e.signal;
-        }
-      catch (const dem::SimulationError &e)
-        {
-          reason = e.what();
-          summary.set("status", "failed");
-          summary.set("reason", reason);
-          status = 1;
-        }
-      catch (const std::exception &e)
-        {
-          reason = std::string("error: ") + e.what();
-          summary.set("status", "failed");
-          summary.set("reason", reason);
-          status = 1;
-        }
-      Json &t = summary["timings_s"];
-      t.set("prepare", prepare_s);
-      t.set("total", std::chrono::duration<double>(Clock::now() - t0).count());
-      write_summary();
+      return execute(s, info, folder, summary, ckpt.get(), t0, prepare_s);
+    }
 
-      if (info.mpi_worker)
-        return status;
-      std::cout << "rockfill: run "
-                << (status == 0 ? "ok" : status > 128 ? "INTERRUPTED" : "FAILED")
-                << "; results in " << folder.path() << "/\n";
-      if (status != 0)
-        std::cout << "rockfill: reason: " << reason << "\n";
-      std::string plots, files;
-      for (const auto &f : folder.written())
-        {
-          if (f.size() > 4 && f.substr(f.size() - 4) == ".png")
-            plots += " " + f;
-          else if (f.find("_0") == std::string::npos &&
-                   f.substr(f.size() - 3) != ".gp")
-            files += " " + f;
-        }
-      std::cout << "rockfill: files:" << files << "\n";
-      if (!plots.empty())
-        std::cout << "rockfill: plots:" << plots << "\n";
-      return status;
+    /// `rockfill resume DIR`: the stopped run of DIR continues from its
+    /// checkpoint, with the parameters saved in it.
+    int
+    resume(const Options &o, int argc, char **argv)
+    {
+      using Clock       = std::chrono::steady_clock;
+      const auto    t0  = Clock::now();
+      const auto    dir = o.scene;
+      std::error_code ec;
+      if (!std::filesystem::is_directory(dir, ec))
+        throw InputError("'rockfill resume " + dir + "': '" + dir +
+                         "' is not a folder (the output folder of a stopped run)");
+      const std::string path = (std::filesystem::path(dir) / "checkpoint.ckpt").string();
+      RunRecord   r;
+      Json        summary;
+      StageCursor cursor;
+      std::string state;
+      Checkpointing::read(path, r, summary, cursor, state);
+
+      LoadedScene s;
+      s.type  = r.scene_type;
+      s.scene = create_scene(s.type);
+      declare_common_parameters(s.prm);
+      s.scene->declare_parameters(s.prm);
+      apply_assignments(s.prm, r.assignments);
+      s.assignments = r.assignments;
+      SceneInfo info;
+      info.file      = r.scene_file;
+      info.directory = r.scene_directory;
+      info.name      = r.scene_name;
+      info.seed      = r.seed;
+      info.plots     = r.plots;
+      info.progress  = r.progress && !o.quiet;
+      r.progress     = info.progress;
+      s.scene->parse_parameters(s.prm);
+      s.scene->prepare(info);
+      const double prepare_s =
+        std::chrono::duration<double>(Clock::now() - t0).count();
+
+      OutputFolder folder(dir);
+      // temporaries of the stopped (or killed) run: never results
+      for (const auto &e : std::filesystem::directory_iterator(dir, ec))
+        if (e.is_regular_file() && e.path().extension() == ".tmp")
+          std::filesystem::remove(e.path(), ec);
+      ++r.n_resumes;
+      if (o.checkpoint_every > 0)
+        r.every_s = o.checkpoint_every;
+      summary.set("status", "running");
+      summary.set("reason", Json());
+      summary.set("resumed", r.n_resumes);
+      summary.set("resume_command", command_line(argc, argv));
+      Checkpointing ckpt(path, r, summary);
+      ckpt.supported = true;
+      ckpt.set_resume(std::move(cursor), std::move(state));
+      set_active_checkpointing(&ckpt);
+      return execute(s, info, folder, summary, &ckpt, t0, prepare_s);
     }
   } // namespace
 
@@ -341,6 +521,8 @@ namespace rockfill::cases
           }
         if (o.command == "print-parameters")
           return print_parameters(o);
+        if (o.command == "resume")
+          return resume(o, argc, argv);
         if (o.command == "weibull")
           {
             WeibullCommandOptions w;

@@ -83,6 +83,11 @@ namespace rockfill::cases
     void
     write(std::ostream &out, int indent = 0) const;
 
+    /// Boost.Serialization (run checkpoints, cases/checkpointing.cc).
+    template <class Archive>
+    void
+    serialize(Archive &ar, unsigned int version);
+
   private:
     struct Raw
     {

@@ -57,6 +57,13 @@ namespace rockfill::cases
   {
   public:
     ~OedometerCoupledScene() override;
+    /// no run checkpoints yet: the FE bodies and the coupler's state
+    /// (relaxation, sub-cycling) are not in them
+    bool
+    supports_checkpoints() const override
+    {
+      return false;
+    }
 
     void
     declare_parameters(dealii::ParameterHandler &prm) const override;

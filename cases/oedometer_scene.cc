@@ -1,10 +1,19 @@
 // The rigid-wall oedometer (the source paper's §3.3-3.4).
 #include "oedometer_scene.h"
 
+#include "checkpointing.h"
 #include "input_error.h"
 #include "plot.h"
 
+#include <dem/checkpoint.h>
 #include <dem/vtk_writer.h>
+
+#include <boost/archive/binary_iarchive.hpp>
+#include <boost/archive/binary_oarchive.hpp>
+#include <boost/serialization/set.hpp>
+#include <boost/serialization/string.hpp>
+#include <boost/serialization/utility.hpp>
+#include <boost/serialization/vector.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -14,6 +23,14 @@
 
 namespace rockfill::cases
 {
+  /// A pipeline stage's record in run checkpoints.
+  template <class Archive>
+  void
+  serialize(Archive &ar, PipelineStage &s, const unsigned int)
+  {
+    ar &s.name &s.wall_seconds &s.steps &s.criterion_met &s.note;
+  }
+
   using dealii::ParameterHandler;
   namespace Patterns = dealii::Patterns;
 
@@ -371,10 +388,118 @@ namespace rockfill::cases
     Json &specimen_json = ctx.summary["specimen"];
     auto &sim           = specimen_.sim;
 
+    // --- run checkpoints ------------------------------------------------------
+    // The run's state beyond the DEM model: where it is (run_phase_,
+    // run_stage_), the specimen, the tables and snapshot series so far.
+    // A stage's model and servo flags are kept by the stage cursor.
+    CsvTable       history(all_columns()), stages(all_columns());
+    CsvTable       psd({"stage", "target_stress_Pa", "size_m", "mass_fraction_passing"});
+    SnapshotSeries members("members"), contacts("contacts"), bonds("bonds"), walls("walls");
+    std::set<double> chains_left(chain_stresses_.begin(), chain_stresses_.end());
+    double           next_record = 0.0, e0 = 0.0;
+    Checkpointing   *ckpt        = Checkpointing::active();
+    auto             serialize_state = [&](auto &ar) {
+      ar &run_phase_ &run_stage_ &next_record &e0 &chains_left;
+      ar &h0_ &exo_area_ &member_area_ &broken_at_start_;
+      ar &specimen_.width &specimen_.height &specimen_.density &specimen_.exo_radii;
+      ar &specimen_.body_grain &specimen_.bonds_broken_in_preparation &specimen_.sim;
+      ar &pipeline_;
+      for (CsvTable *t : {&history, &stages, &psd})
+        {
+          auto rows = t->rows();
+          ar  &rows;
+          if constexpr (std::decay_t<decltype(ar)>::is_loading::value)
+            for (auto &r : rows)
+              t->add_row(std::move(r));
+        }
+      for (SnapshotSeries *series : {&members, &contacts, &bonds, &walls})
+        ar &series->entries();
+      bool has_fragments = fragments_ != nullptr;
+      ar  &has_fragments;
+      if (has_fragments)
+        {
+          if (!fragments_)
+            fragments_ = std::make_unique<dem::FragmentTracker>(sim.particles, sim.bonds(),
+                                                                specimen_.body_grain);
+          ar &*fragments_;
+        }
+      std::vector<std::string> written = ctx.output.written();
+      ar                              &written;
+      for (const auto &w : written)
+        ctx.output.add_written(w);
+    };
+    struct WriterGuard
+    {
+      Checkpointing *c;
+      ~WriterGuard()
+      {
+        if (c)
+          c->writer = nullptr;
+      }
+    } writer_guard{ckpt};
+    const auto enable_checkpoints = [&]() {
+      if (!ckpt)
+        return;
+      ckpt->writer = [&, serialize_state](std::ostream &out) mutable {
+        boost::archive::binary_oarchive ar(out);
+        serialize_state(ar);
+        std::ostringstream extra;
+        save_extra(extra);
+        std::string e = extra.str();
+        ar         &e;
+      };
+    };
+    const bool resumed = ckpt && ckpt->resuming();
+    if (resumed)
+      {
+        std::istringstream              in(ckpt->scene_state());
+        boost::archive::binary_iarchive ar(in);
+        serialize_state(ar);
+        std::string e;
+        ar         &e;
+        std::istringstream extra(e);
+        load_extra(extra);
+        ckpt->scene_restored();
+        if (fragments_)
+          sim.end_of_step_hooks.push_back([this](dem::Simulation<2> &s) {
+            if (!s.newly_broken_bonds().empty())
+              fragments_->update(s.bonds(), s.n_steps());
+          });
+      }
+    else
+      run_phase_ = run_stage_ = 0;
+
+    // snapshots of the specimen (at stage 0 and every stage end)
+    auto snapshot = [&]() {
+      members.add(ctx.output, sim.time(),
+                  [&](std::ostream &o) { dem::write_members_vtu(o, sim.particles); });
+      const auto c = sim.contacts();
+      contacts.add(ctx.output, sim.time(),
+                   [&](std::ostream &o) { dem::write_contacts_vtu(o, sim.particles, c); });
+      bonds.add(ctx.output, sim.time(), [&](std::ostream &o) {
+        dem::write_bonds_vtu(o, sim.particles, *sim.bonds());
+      });
+      walls.add(ctx.output, sim.time(),
+                [&](std::ostream &o) { dem::write_walls_vtu(o, sim.walls); });
+    };
+
     // --- the specimen ------------------------------------------------------
+    if (run_phase_ == 0)
+      {
     if (specimen_p_.source == "generate")
-      pipeline_ = make_specimen(specimen_p_, grains_, integration_, info_.directory,
-                                info_.seed, ctx.info.progress, specimen_);
+      {
+        // the exo-disk stages are short and not resumable (a stop waits
+        // for the grains); the grain cycling is
+        if (!resumed)
+          pipeline_ = make_specimen_grains(specimen_p_, grains_, integration_,
+                                           info_.directory, info_.seed,
+                                           ctx.info.progress, specimen_);
+        enable_checkpoints();
+        pipeline_.push_back(cycle_specimen_grains(specimen_p_, ctx.info.progress,
+                                                  specimen_));
+        if (ckpt)
+          ckpt->writer = nullptr;
+      }
     Json &pl = specimen_json["pipeline"] = Json::array();
     for (const auto &s : pipeline_)
       {
@@ -426,7 +551,7 @@ namespace rockfill::cases
     sim.request_diagnostics();
     sim.step();
     const CellState cell0 = cell_state();
-    const double    e0    = (cell0.width_m * cell0.height_m - exo_area_) / exo_area_;
+    e0 = (cell0.width_m * cell0.height_m - exo_area_) / exo_area_;
     specimen_json.set("initial_void_ratio", e0);
     specimen_json.set("initial_void_ratio_members",
                       (cell0.width_m * cell0.height_m - member_area_) / member_area_);
@@ -437,30 +562,26 @@ namespace rockfill::cases
     hum.set("bond_stiffness_N_per_m", bond_stiffness_);
 
     // --- the loading schedule ------------------------------------------------
-    CsvTable       history(all_columns()), stages(all_columns());
-    CsvTable       psd({"stage", "target_stress_Pa", "size_m", "mass_fraction_passing"});
-    SnapshotSeries members("members"), contacts("contacts"), bonds("bonds"), walls("walls");
-    auto           snapshot = [&]() {
-      members.add(ctx.output, sim.time(),
-                  [&](std::ostream &o) { dem::write_members_vtu(o, sim.particles); });
-      const auto c = sim.contacts();
-      contacts.add(ctx.output, sim.time(),
-                   [&](std::ostream &o) { dem::write_contacts_vtu(o, sim.particles, c); });
-      bonds.add(ctx.output, sim.time(), [&](std::ostream &o) {
-        dem::write_bonds_vtu(o, sim.particles, *sim.bonds());
-      });
-      walls.add(ctx.output, sim.time(),
-                [&](std::ostream &o) { dem::write_walls_vtu(o, sim.walls); });
-    };
     snapshot();
     stages.add_row(measure(0, specimen_p_.prep_stress));
     on_stage_end(ctx, 0, specimen_p_.prep_stress);
-    Json     &stage_json = ctx.summary["stages"] = Json::array();
+    ctx.summary["stages"] = Json::array();
+    next_record = sim.time();
+    run_phase_  = 1;
+    run_stage_  = 0;
+      } // run_phase_ == 0: preparation and test set-up
+    Json     &stage_json = ctx.summary["stages"];
     unsigned  peak_stage = 0;
     double    peak       = 0.0;
-    std::set<double> chains_left(chain_stresses_.begin(), chain_stresses_.end());
-    double           next_record = sim.time();
-    for (unsigned k = 0; k < stresses_.size(); ++k)
+    // the schedule before the stage to run (a resumed run starts later)
+    for (unsigned k = 0; k < run_stage_ && k < stresses_.size(); ++k)
+      if (stresses_[k] > peak)
+        {
+          peak       = stresses_[k];
+          peak_stage = k + 1;
+        }
+    enable_checkpoints();
+    for (unsigned &k = run_stage_; run_phase_ == 1 && k < stresses_.size(); ++k)
       {
         const double target = stresses_[k];
         const bool   loading = target > peak;
@@ -557,12 +678,24 @@ namespace rockfill::cases
       }
 
     // --- outputs ----------------------------------------------------------------
+    // a stop between two files: a checkpoint, and a resumed run writes
+    // them all again
+    run_phase_          = 2;
+    const auto poll_out = [&]() {
+      if (ckpt)
+        ckpt->poll();
+    };
+    poll_out();
     ctx.output.write("history.csv", [&](std::ostream &o) { history.write(o); });
+    poll_out();
     ctx.output.write("stages.csv", [&](std::ostream &o) { stages.write(o); });
+    poll_out();
     if (fragments_)
       ctx.output.write("psd.csv", [&](std::ostream &o) { psd.write(o); });
+    poll_out();
     if (ctx.info.plots)
       write_plots(ctx, history, stages, peak_stage);
+    poll_out();
 
     Json &r          = ctx.results();
     const auto &rows = stages.rows();

@@ -12,6 +12,7 @@
 #include <dem/fragments.h>
 
 #include <functional>
+#include <iosfwd>
 #include <memory>
 #include <string>
 #include <vector>
@@ -39,6 +40,13 @@ namespace rockfill::cases
     prepare(const SceneInfo &info) override;
     void
     run(RunContext &context) override;
+    /// run checkpoints: in the grain cycling of the preparation, in every
+    /// loading stage and between the output files (cases/checkpointing.h)
+    bool
+    supports_checkpoints() const override
+    {
+      return true;
+    }
 
   protected:
     /// What measure() reads from the cell: platen and lateral stresses
@@ -82,6 +90,14 @@ namespace rockfill::cases
     finish(RunContext &, bool /*plots*/, unsigned /*peak_stage*/)
     {}
 
+    /// a subclass's own state in run checkpoints (after the common one)
+    virtual void
+    save_extra(std::ostream &) const
+    {}
+    virtual void
+    load_extra(std::istream &)
+    {}
+
     /// the common history columns and the extra ones
     std::vector<std::string>
     all_columns() const;
@@ -120,5 +136,8 @@ namespace rockfill::cases
     std::unique_ptr<dem::FragmentTracker> fragments_;
     double        h0_ = 0.0, exo_area_ = 0.0, member_area_ = 0.0;
     unsigned long broken_at_start_ = 0;
+    /// where the run is (kept in run checkpoints): 0 preparing the grains,
+    /// 1 loading stage run_stage_ (0-based), 2 writing the outputs
+    unsigned run_phase_ = 0, run_stage_ = 0;
   };
 } // namespace rockfill::cases

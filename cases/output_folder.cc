@@ -1,6 +1,7 @@
 // Output folder, CSV tables and snapshot series.
 #include "output_folder.h"
 
+#include "checkpointing.h"
 #include "input_error.h"
 
 #include <dem/vtk_writer.h>
@@ -116,6 +117,7 @@ namespace rockfill::cases
       if (!out)
         throw std::runtime_error("error while writing '" + tmp_path + "'");
     }
+    Checkpointing::output_written(name); // a test's stop point, if set
     std::error_code ec;
     std::filesystem::rename(tmp_path, final_path, ec);
     if (ec)

@@ -126,6 +126,14 @@ namespace rockfill::cases
         double                                     time,
         const std::function<void(std::ostream &)> &vtu_writer);
 
+    /// The snapshots so far (time, file): a run checkpoint keeps them,
+    /// a resumed run's series continues them.
+    std::vector<std::pair<double, std::string>> &
+    entries()
+    {
+      return entries_;
+    }
+
   private:
     std::string                                 name_;
     std::vector<std::pair<double, std::string>> entries_;

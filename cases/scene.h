@@ -72,6 +72,14 @@ namespace rockfill::cases
     /// Runs the case; throws dem::SimulationError if the run cannot go on.
     virtual void
     run(RunContext &context) = 0;
+
+    /// The scene writes run checkpoints and resumes from them
+    /// (cases/checkpointing.h); others refuse --checkpoint-every.
+    virtual bool
+    supports_checkpoints() const
+    {
+      return false;
+    }
   };
 
   /// The scene types, in the order of the `scene/type` selection.

@@ -230,6 +230,9 @@ namespace rockfill::cases
       top.velocity.setZero();
       bot.velocity.setZero();
     };
+    // a run checkpoint keeps the flag; a resumed stage gets it back
+    if (Checkpointing *c = Checkpointing::active())
+      c->stage_flags({&held});
     const auto out = run_stage(
       sim, name, StageLimits{max_duration, 0}, 200,
       "stress within tolerance and unbalanced ratio below tolerance",
@@ -298,7 +301,7 @@ namespace rockfill::cases
   } // namespace
 
   std::vector<PipelineStage>
-  make_specimen(const SpecimenParameters    &p,
+  make_specimen_grains(const SpecimenParameters    &p,
                 const GrainSceneParameters  &gparams,
                 const IntegrationParameters &integration,
                 const std::string           &directory,
@@ -474,6 +477,14 @@ namespace rockfill::cases
                       true, ""});
     report(stages.back(), progress);
 
+    return stages;
+  }
+
+  PipelineStage
+  cycle_specimen_grains(const SpecimenParameters &p, const bool progress, Specimen &sp)
+  {
+    dem::Simulation<2> &sim = sp.sim;
+    std::vector<PipelineStage> stages;
     // --- 5. cycling to equilibrium at the preparation stress -------------------
     stages.push_back(cycle_to_stress(sim, "cycle grains at preparation stress",
                                      p.prep_stress, p.both_platens, p.servo_gain,
@@ -482,6 +493,22 @@ namespace rockfill::cases
                                      p.max_duration, progress));
     report(stages.back(), progress);
     sp.bonds_broken_in_preparation = sim.bonds()->n_broken();
+    return stages.back();
+  }
+
+  std::vector<PipelineStage>
+  make_specimen(const SpecimenParameters    &p,
+                const GrainSceneParameters  &gparams,
+                const IntegrationParameters &integration,
+                const std::string           &directory,
+                const std::uint64_t          seed,
+                const bool                   progress,
+                Specimen                    &sp)
+  {
+    auto stages =
+      make_specimen_grains(p, gparams, integration, directory, seed, progress, sp);
+    if (p.source == "generate")
+      stages.push_back(cycle_specimen_grains(p, progress, sp));
     return stages;
   }
 

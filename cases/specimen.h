@@ -144,6 +144,22 @@ namespace rockfill::cases
                 bool                         progress,
                 Specimen                    &specimen);
 
+  /// make_specimen() without its last stage (the grains built, not yet
+  /// cycled; a saved specimen read): a resumed run re-enters the last one
+  std::vector<PipelineStage>
+  make_specimen_grains(const SpecimenParameters    &p,
+                       const GrainSceneParameters  &grains,
+                       const IntegrationParameters &integration,
+                       const std::string           &scene_directory,
+                       std::uint64_t                seed,
+                       bool                         progress,
+                       Specimen                    &specimen);
+
+  /// The last stage of make_specimen() (source = generate): cycling the
+  /// grains to equilibrium at the preparation stress.
+  PipelineStage
+  cycle_specimen_grains(const SpecimenParameters &p, bool progress, Specimen &specimen);
+
   /// The four cell walls with a contact law (counter-clockwise, normals in).
   void
   set_cell_walls(dem::Simulation<2> &sim, double width, double height,

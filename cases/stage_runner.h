@@ -2,6 +2,7 @@
 // reached, records history, shows progress, and says how the stage ended.
 #pragma once
 
+#include "checkpointing.h"
 #include "json.h"
 #include "progress.h"
 #include "run_control.h"
@@ -72,6 +73,20 @@ namespace rockfill::cases
     StageOutcome out;
     out.name       = name;
     out.start_time = sim.time();
+    // a run with checkpoints: the stage is a resumable point; a resumed
+    // run re-enters it here (model, steps and start time restored)
+    Checkpointing *ckpt = Checkpointing::active();
+    struct Leave
+    {
+      Checkpointing *c;
+      ~Leave()
+      {
+        if (c)
+          c->leave_stage();
+      }
+    } leave{ckpt};
+    if (ckpt)
+      ckpt->enter_stage(name, sim, out.steps, out.start_time);
     const double t_end =
       limits.max_duration > 0 ? out.start_time + limits.max_duration : 0.0;
     Progress   bar(name, t_end, limits.max_steps, may_end_early, progress);
@@ -97,7 +112,6 @@ namespace rockfill::cases
         ++out.steps;
         if (rec)
           record(sim);
-        throw_if_stop_requested(); // SIGINT/SIGTERM: the CLI ends the run
         if (check && done(sim))
           {
             out.criterion_met = true;
@@ -105,6 +119,13 @@ namespace rockfill::cases
             break;
           }
         bar.update(sim.time(), out.steps, status);
+        // SIGINT/SIGTERM: the CLI ends the run (after a checkpoint, if
+        // the scene has them); periodic checkpoints. The state here is the
+        // start of the next iteration, where a resumed run continues
+        if (ckpt)
+          ckpt->poll(sim, out.steps);
+        else
+          throw_if_stop_requested();
       }
     out.end_time     = sim.time();
     out.wall_seconds =

@@ -4,6 +4,7 @@
 // Boost.Serialization, so that a restored model continues bit for bit.
 #pragma once
 
+#include "fragments.h"
 #include "simulation.h"
 
 #include <boost/serialization/string.hpp>
@@ -168,6 +169,14 @@ namespace rockfill::dem
   {
     ar &a &b &grain &section &kn &ks &sigma_c &tau_c &load &state;
     ar &stress_ratio &broken_at_step &fresh &newly_broken  &n_broken_;
+  }
+
+  template <class Archive>
+  void
+  FragmentTracker::serialize(Archive &ar, const unsigned int)
+  {
+    ar &body_grain_ &body_of_member_ &component_ &component_size_ &appeared_;
+    ar &n_components_;
   }
 
   template <int dim>

@@ -54,6 +54,11 @@ namespace rockfill::dem
     std::vector<Fragment>
     fragments(const Particles<2> &particles) const;
 
+    /// Boost.Serialization of the complete state (dem/checkpoint.h).
+    template <class Archive>
+    void
+    serialize(Archive &ar, unsigned int version);
+
   private:
     void
     compute_components(const BondSet<2> *bonds);
