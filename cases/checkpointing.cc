@@ -139,6 +139,11 @@ namespace rockfill::cases
         const std::string s = t;
         if (s.rfind("poll:", 0) == 0)
           trigger_poll_ = std::strtoul(s.c_str() + 5, nullptr, 10);
+        else if (s.rfind("held:", 0) == 0)
+          {
+            trigger_poll_ = std::strtoul(s.c_str() + 5, nullptr, 10);
+            trigger_held_ = true;
+          }
         else if (s.rfind("output:", 0) == 0)
           trigger_output_ = s.substr(7);
       }
@@ -209,8 +214,21 @@ namespace rockfill::cases
   void
   Checkpointing::test_trigger()
   {
-    if (trigger_poll_ > 0 && n_polls_ == trigger_poll_)
-      std::raise(SIGTERM);
+    if (trigger_poll_ == 0 || n_polls_ < trigger_poll_)
+      return;
+    if (!trigger_held_)
+      {
+        if (n_polls_ == trigger_poll_)
+          std::raise(SIGTERM);
+        return;
+      }
+    // the first poll from trigger_poll_ on with the stage's control flag
+    // set (servo and hold: the platens held)
+    if (!flags_.empty() && *flags_.front())
+      {
+        trigger_poll_ = 0;
+        std::raise(SIGTERM);
+      }
   }
 
   void

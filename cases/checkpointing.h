@@ -61,8 +61,10 @@ namespace rockfill::cases
    *
    * Test-only (never documented to users): the environment variable
    * ROCKFILL_TEST_SIGTERM = "poll:N" raises SIGTERM at the N-th poll,
-   * "output:NAME" raises it inside the writing of output file NAME; the
-   * signal then takes the ordinary way through the handler.
+   * "held:N" at the first poll from the N-th on in a stage whose first
+   * control flag is set (servo and hold: platens held), "output:NAME"
+   * inside the writing of output file NAME; the signal then takes the
+   * ordinary way through the handler.
    */
   class Checkpointing
   {
@@ -195,6 +197,7 @@ namespace rockfill::cases
     std::string scene_state_;
     // test trigger
     unsigned long n_polls_ = 0, trigger_poll_ = 0;
+    bool          trigger_held_ = false;
     std::string   trigger_output_;
   };
 

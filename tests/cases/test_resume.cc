@@ -1,6 +1,6 @@
 // Run checkpoints and `rockfill resume` (issue 9): a small oedometer run
 // stopped by SIGTERM at chosen points (in the exo-disk preparation, in the
-// grain cycling, mid loading stage, inside the output writer, twice in a
+// grain cycling, mid loading stage, with the platens held, inside the output writer, twice in a
 // row) and resumed ends with the curves of an uninterrupted run, bit for
 // bit; a run killed by SIGKILL after a periodic checkpoint resumes too and
 // leaves no file that looks complete but is not; scenes without
@@ -28,7 +28,8 @@ namespace fs = std::filesystem;
 namespace
 {
   /// The small oedometer shortened: 14 grains, three stages, no plots,
-  /// short preparation stages and loading stages of at most 0.01 s
+  /// short preparation stages and loading stages of at most 0.01 s, a fast
+  /// servo (0.5 m/s) that reaches the targets and holds the platens
   /// (about 4 s wall clock; equilibrium is not the point here).
   std::string
   small_oedometer(const std::string &out)
@@ -39,7 +40,8 @@ namespace
            " --set specimen/height=0.1 --set 'loading/stresses=1e5, 3e5, 1e5'"
            " --set 'loading/chain stresses=1e5, 3e5' --set output/progress=false"
            " --set output/plots=false --set 'specimen/expansion duration=0.01'"
-           " --set 'specimen/max duration=0.01' --set 'loading/max stage duration=0.01'";
+           " --set 'specimen/max duration=0.01' --set 'loading/max stage duration=0.01'"
+           " --set 'loading/max speed=0.5'";
   }
 
   boost::property_tree::ptree
@@ -120,7 +122,7 @@ namespace
   }
 } // namespace
 
-TEST_CASE("resume: a small oedometer stopped by SIGTERM at four points "
+TEST_CASE("resume: a small oedometer stopped by SIGTERM at five points "
           "(and twice) resumes to the uninterrupted run's results, bit for bit",
           "[cli][run-control][resume]")
 {
@@ -148,6 +150,10 @@ TEST_CASE("resume: a small oedometer stopped by SIGTERM at four points "
     {"exo-disk preparation", "poll:" + std::to_string(n_grain / 2)},
     {"grain cycling", "poll:" + std::to_string(n_grain + 7)},
     {"mid stage 2", "poll:" + std::to_string(n_stage2 + stage2_steps / 2)},
+    // the first step with the platens held from stage 2 on (the servo and
+    // hold flag is in the checkpoint; without a hold the run would end
+    // with status 0 and the test fail)
+    {"platens held", "held:" + std::to_string(n_stage2)},
     {"output writer (stages.csv)", "output:stages.csv"},
   };
   for (const auto &p : points)
