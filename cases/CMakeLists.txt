@@ -17,6 +17,7 @@ add_library(rockfill_cases STATIC
   progress.cc
   scene.cc
   scene_file.cc
+  servo_hold.cc
   specimen.cc
   study.cc
   weibull.cc

@@ -5,7 +5,7 @@
 
 #include "input_error.h"
 #include "plot.h"
-#include "stage_runner.h"
+#include "servo_hold.h"
 
 #include <algorithm>
 #include <cmath>
@@ -415,48 +415,76 @@ namespace rockfill::cases
     const std::function<void(dem::Simulation<2> &)>       &every_step,
     const std::function<bool(const dem::Simulation<2> &)> &wants_record)
   {
-    auto &sim                         = specimen_.sim;
-    platen_->servo().target_stress_Pa = target;
-    const double t                    = dem::thickness_2d;
-    auto         top                  = [&] {
+    auto        &sim = specimen_.sim;
+    const double t   = dem::thickness_2d;
+    auto         top = [&] {
       return platen_->compressive_force() / (platen_->face_length() * t);
     };
-    const auto out = run_stage(
-      sim,
-      name,
-      StageLimits{max_stage_duration_, 0},
-      200,
+    // the rigid scene's servo and hold (servo_and_hold()): the platen's
+    // back face (and the base, which follows it) held still while the
+    // specimen and the FE walls come to rest; the stage also waits for the
+    // coupling residual
+    ServoPlatens platens;
+    platens.top_stress = [&](const dem::Simulation<2> &) { return top(); };
+    platens.hold       = [&](const bool h) {
+      platen_->servo().enabled = !h;
+      platen_->set_rigid_velocity(dem::Vec<2>::Zero());
+    };
+    platens.also_done = [&](const dem::Simulation<2> &) {
+      return coupler_->statistics().last_relative_residual <
+             residual_tolerance_;
+    };
+    platens.criterion_text =
       "stress within tolerance, unbalanced ratio and coupling residual below "
-      "tolerance",
-      [&](const dem::Simulation<2> &s) {
-        return std::abs(top() / target - 1.0) < stress_tolerance_ &&
-               s.diagnostics().unbalanced_ratio < ratio_tolerance_ &&
-               coupler_->statistics().last_relative_residual <
-                 residual_tolerance_;
-      },
-      [&](const dem::Simulation<2> &s) {
-        return wants_record && wants_record(s);
-      },
-      [&](dem::Simulation<2> &s) {
-        if (every_step)
-          every_step(s);
-      },
-      progress,
-      true,
-      [&]() {
-        char buf[200];
-        std::snprintf(
-          buf,
-          sizeof buf,
-          "top %.4g Pa, base %.4g Pa, ratio %.2g, residual %.2g, side %.3g m",
-          top(),
-          base_->compressive_force() / (base_->face_length() * t),
-          sim.diagnostics().unbalanced_ratio,
-          coupler_->statistics().last_relative_residual,
-          std::max(left_->max_deflection(), right_->max_deflection()));
-        return std::string(buf);
-      });
-    return PipelineStage::of(out);
+      "tolerance";
+    platens.status = [&](const bool held) {
+      char buf[220];
+      std::snprintf(
+        buf,
+        sizeof buf,
+        "top %.4g Pa, base %.4g Pa, ratio %.2g, residual %.2g, side %.3g m%s",
+        top(),
+        base_->compressive_force() / (base_->face_length() * t),
+        sim.diagnostics().unbalanced_ratio,
+        coupler_->statistics().last_relative_residual,
+        std::max(left_->max_deflection(), right_->max_deflection()),
+        held ? ", held" : "");
+      return std::string(buf);
+    };
+    platen_->servo().target_stress_Pa = target;
+    platen_->servo().enabled          = true;
+    try
+      {
+        return servo_and_hold(sim,
+                              name,
+                              target,
+                              platens,
+                              stress_tolerance_,
+                              ratio_tolerance_,
+                              max_stage_duration_,
+                              progress,
+                              every_step,
+                              wants_record);
+      }
+    catch (const coupling::CouplingError &e)
+      {
+        // A facet step too large at the first exchanges is the walls'
+        // static deflection under the load already on them: no smaller
+        // interval reduces it. Bending side walls name their other
+        // remedies too.
+        const std::string what = e.what();
+        if (what.find("maximum facet step") == std::string::npos ||
+            ws_.side_supports == "back face")
+          throw;
+        throw coupling::CouplingError(
+          what + "; at the first exchanges the step is the static bending "
+                 "of the side walls ('fe walls/side wall supports = " +
+          ws_.side_supports +
+          "') under the load already on them, which no smaller interval "
+          "reduces: then use stiffer or thicker walls ('fe walls/Young's "
+          "modulus', 'fe walls/side wall thickness') or 'fe walls/side wall "
+          "supports = back face'");
+      }
   }
 
   std::vector<std::string>

@@ -2,6 +2,7 @@
 #include "specimen.h"
 
 #include "input_error.h"
+#include "servo_hold.h"
 #include "stage_runner.h"
 
 #include <dem/grain_builder.h>
@@ -217,53 +218,26 @@ namespace rockfill::cases
     bot.motion   = dem::WallMotion::velocity;
     bot.velocity = dem::Vec<2>::Zero();
     bot.follows  = both ? static_cast<int>(top_wall) : -1;
-    // Servo and hold: the servo drives the platens until the stress is
-    // within half the tolerance, then they are held still while the
-    // specimen comes to rest (a servo that never stops keeps disturbing a
-    // light, stiff specimen: its unbalanced ratio then stalls far above
-    // the tolerance); if the held stress leaves the tolerance, the servo
-    // takes over again. The stage ends when, held, both criteria hold.
-    bool       held  = false;
-    const auto hold  = [&](const bool h) {
-      held       = h;
+    // Servo and hold (servo_and_hold(), shared with the coupled scene):
+    // held, the platens stand still while the specimen comes to rest
+    ServoPlatens platens;
+    platens.top_stress = [](const dem::Simulation<2> &s) {
+      return s.walls[top_wall].stress();
+    };
+    platens.hold = [&](const bool h) {
       top.motion = h ? dem::WallMotion::velocity : dem::WallMotion::servo;
       top.velocity.setZero();
       bot.velocity.setZero();
     };
-    // a run checkpoint keeps the flag; a resumed stage gets it back
-    if (Checkpointing *c = Checkpointing::active())
-      c->stage_flags({&held});
-    const auto out = run_stage(
-      sim, name, StageLimits{max_duration, 0}, 200,
-      "stress within tolerance and unbalanced ratio below tolerance",
-      [&](const dem::Simulation<2> &s) {
-        const double err = std::abs(s.walls[top_wall].stress() / stress - 1.0);
-        if (!held)
-          {
-            if (err < 0.5 * stol)
-              hold(true);
-            return false;
-          }
-        if (err >= stol)
-          {
-            hold(false);
-            return false;
-          }
-        return s.diagnostics().unbalanced_ratio < rtol;
-      },
-      [&](const dem::Simulation<2> &s) { return wants && wants(s); },
-      [&](dem::Simulation<2> &s) {
-        if (every_step)
-          every_step(s);
-      },
-      progress, true, [&]() {
-        char buf[160];
-        std::snprintf(buf, sizeof buf, "top %.4g Pa, bottom %.4g Pa, ratio %.2g",
-                      sim.walls[top_wall].stress(), sim.walls[bottom_wall].stress(),
-                      sim.diagnostics().unbalanced_ratio);
-        return std::string(buf);
-      });
-    return PipelineStage::of(out);
+    platens.status = [&](bool) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "top %.4g Pa, bottom %.4g Pa, ratio %.2g",
+                    sim.walls[top_wall].stress(), sim.walls[bottom_wall].stress(),
+                    sim.diagnostics().unbalanced_ratio);
+      return std::string(buf);
+    };
+    return servo_and_hold(sim, name, stress, platens, stol, rtol, max_duration,
+                          progress, every_step, wants);
   }
 
   namespace

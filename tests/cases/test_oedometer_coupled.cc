@@ -182,3 +182,50 @@ TEST_CASE(
     WARN("no stage ended in equilibrium: lateral-stress and platen-compliance "
          "checks skipped");
 }
+
+TEST_CASE(
+  "coupled oedometer: soft walls (E = 1e7 Pa) with a long exchange interval "
+  "(1000 steps) stop at once, at the first exchange, naming the cause and "
+  "the remedies",
+  "[scene][oedometer][coupled][stability]")
+{
+  TempDir           dir;
+  const std::string scene =
+    ROCKFILL_SOURCE_DIR "/cases/oedometer_coupled_small.prm";
+  // clamped-ends side walls of E = 1e7 Pa, 20 mm thick: under the 5 kPa of
+  // the preparation they bend by millimetres, the plain staggered scheme
+  // would move a facet by that in one exchange (the scripts/
+  // coupling_stability.py map: every interval and relaxation stops here)
+  const auto r = run_rockfill(
+    "run '" + scene +
+      "' --output out --quiet"
+      " --set 'specimen/number of grains=12' --set 'specimen/max duration=0.1'"
+      " --set 'loading/stresses=1e5' --set 'loading/chain stresses=1e5'"
+      " --set 'loading/density scaling=100' --set 'output/plots=false'"
+      " --set \"fe walls/Young's modulus=1e7\""
+      " --set 'coupling/exchange interval=1000' --set 'coupling/relaxation=none'",
+    dir);
+  INFO(r.out << r.err);
+  CHECK(r.status == 1); // a failed run, not bad input (2)
+  boost::property_tree::ptree s;
+  boost::property_tree::read_json(dir / "out/summary.json", s);
+  CHECK(s.get<std::string>("status") == "failed");
+  const std::string why = s.get<std::string>("reason");
+  INFO(why);
+  // at once: the first exchange (1000 steps into the first stage)
+  CHECK(why.find("unstable exchange: at exchange 1 ") != std::string::npos);
+  // the cause, with the step against its bound 0.1 x the smallest radius
+  const auto at = why.find("would move by ");
+  REQUIRE(at != std::string::npos);
+  const double step = std::stod(why.substr(at + 14));
+  const auto   rr   = why.find("smallest member radius ");
+  REQUIRE(rr != std::string::npos);
+  const double r_min = std::stod(why.substr(rr + 23));
+  CHECK(step > 0.1 * r_min);
+  CHECK(r_min > 1e-4); // the small scene's members: millimetres
+  // the remedies: interval, relaxation, and for bending walls the supports
+  CHECK(why.find("exchange interval") != std::string::npos);
+  CHECK(why.find("relaxation = aitken") != std::string::npos);
+  CHECK(why.find("side wall supports = back face") != std::string::npos);
+  CHECK(!std::filesystem::exists(dir / "out/stages.csv"));
+}
