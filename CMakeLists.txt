@@ -12,6 +12,7 @@ endif()
 option(ROCKFILL_NATIVE "Optimise for the build machine (-march=native)" ON)
 option(ROCKFILL_TESTS "Build the Catch2 test suite" ON)
 option(ROCKFILL_WITH_COUPLING "Build coupling/ (needed by the coupled scenes)" ON)
+option(ROCKFILL_OPENMP "Multithreaded DEM loops (OpenMP; --threads N)" ON)
 option(ROCKFILL_SANITIZE
   "Build with AddressSanitizer and UndefinedBehaviorSanitizer (scripts/sanitize.sh)" OFF)
 
@@ -34,6 +35,9 @@ endif()
 # --- dependencies (all Debian packages) -----------------------------------
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED COMPONENTS serialization)
+if(ROCKFILL_OPENMP)
+  find_package(OpenMP REQUIRED COMPONENTS CXX)
+endif()
 find_package(deal.II 9.4 REQUIRED HINTS /usr/share/cmake/deal.II)
 if(NOT DEAL_II_WITH_PETSC OR NOT DEAL_II_WITH_MPI)
   message(FATAL_ERROR "rockfill needs deal.II built with PETSc and MPI")

@@ -10,7 +10,10 @@
 #include "study.h"
 #include "weibull_command.h"
 
+#include <dem/parallel.h>
 #include <dem/simulation.h>
+
+#include <sys/resource.h>
 
 #include <chrono>
 #include <cmath>
@@ -34,10 +37,11 @@ namespace rockfill::cases
     const char *usage_text =
       "Usage:\n"
       "  rockfill run SCENE.prm [--output DIR] [--set \"sub/param=value\"]...\n"
-      "                         [--checkpoint-every SECONDS] [--force] [--quiet]\n"
+      "                         [--checkpoint-every SECONDS] [--threads N]\n"
+      "                         [--force] [--quiet]\n"
       "      Runs a scene; results go to DIR (default: output/directory, or\n"
       "      results/<scene name>): summary.json, CSV curves, PVD/VTU, PNG.\n"
-      "  rockfill resume DIR [--checkpoint-every SECONDS] [--quiet]\n"
+      "  rockfill resume DIR [--checkpoint-every SECONDS] [--threads N] [--quiet]\n"
       "      Continues the run in DIR from DIR/checkpoint.ckpt (written when\n"
       "      it was stopped by SIGINT/SIGTERM, or by --checkpoint-every) with\n"
       "      the parameters saved in it, and writes the outputs of the whole\n"
@@ -67,6 +71,9 @@ namespace rockfill::cases
       "  --quiet          no progress line\n"
       "  --force          write into an output folder that holds another\n"
       "                   scene's results (they are removed)\n"
+      "  --threads N      threads of the DEM loops (default: OMP_NUM_THREADS,\n"
+      "                   else all cores); a fixed N gives bitwise the same\n"
+      "                   results, other N agree to round-off\n"
       "  --checkpoint-every SECONDS\n"
       "                   also write DIR/checkpoint.ckpt every SECONDS of wall\n"
       "                   clock (scenes with checkpoints; others refuse it).\n"
@@ -91,6 +98,7 @@ namespace rockfill::cases
       bool                     quiet = false;
       bool                     force = false;
       double                   checkpoint_every = 0.0; ///< 0: not given
+      int                      threads = 0;            ///< 0: not given
       std::string              column, plotting = "mean rank";
     };
 
@@ -127,6 +135,16 @@ namespace rockfill::cases
                 throw InputError("--checkpoint-every = '" + v +
                                  "': allowed: a number of wall-clock seconds > 0");
               o.checkpoint_every = secs;
+            }
+          else if (a == "--threads" && (o.command == "run" || resume))
+            {
+              const std::string v   = value(a);
+              char             *end = nullptr;
+              const long        n   = std::strtol(v.c_str(), &end, 10);
+              if (v.empty() || *end != '\0' || n < 1 || n > 1024)
+                throw InputError("--threads = '" + v +
+                                 "': allowed: a whole number from 1 to 1024");
+              o.threads = static_cast<int>(n);
             }
           else if (resume && (a == "--output" || a == "--set" || a == "--force"))
             throw InputError("option " + a + " is not allowed for 'resume': a "
@@ -307,6 +325,15 @@ namespace rockfill::cases
       Json &t = summary["timings_s"];
       t.set("prepare", prepare_s);
       t.set("total", std::chrono::duration<double>(Clock::now() - t0).count());
+      {
+        // resources of the run: threads of the DEM loops, peak resident
+        // memory (getrusage: ru_maxrss in KiB on Linux)
+        Json &res = summary["resources"];
+        res.set("threads", dem::n_threads());
+        struct rusage ru;
+        if (getrusage(RUSAGE_SELF, &ru) == 0)
+          res.set("peak_memory_MB", static_cast<double>(ru.ru_maxrss) / 1024.0);
+      }
       write_summary();
 
       if (info.mpi_worker)
@@ -509,6 +536,8 @@ namespace rockfill::cases
     try
       {
         const Options o = parse_options(argc, argv);
+        if (o.threads > 0)
+          dem::set_n_threads(o.threads);
         if (o.command == "--help" || o.command == "-h")
           {
             std::cout << version_text() << "\n" << usage_text;

@@ -1,6 +1,8 @@
 // The rigid-wall oedometer (the source paper's §3.3-3.4).
 #include "oedometer_scene.h"
 
+#include <dem/parallel.h>
+
 #include "checkpointing.h"
 #include "input_error.h"
 #include "plot.h"
@@ -581,6 +583,9 @@ namespace rockfill::cases
           peak_stage = k + 1;
         }
     enable_checkpoints();
+    // throughput of the schedule's stages in this process (benchmarks)
+    unsigned long loading_steps = 0;
+    double        loading_wall  = 0.0;
     for (unsigned &k = run_stage_; run_phase_ == 1 && k < stresses_.size(); ++k)
       {
         const double target = stresses_[k];
@@ -600,6 +605,8 @@ namespace rockfill::cases
             next_record = s.time() + history_interval_;
           },
           [&](const dem::Simulation<2> &s) { return s.time() >= next_record; });
+        loading_steps += st.steps;
+        loading_wall += st.wall_seconds;
         sim.request_diagnostics();
         sim.step();
         const auto row = measure(k + 1, target);
@@ -722,6 +729,17 @@ namespace rockfill::cases
     Json &prof = ctx.summary["step_profile_s"];
     for (unsigned k = 0; k < dem::StepProfile::n_phases; ++k)
       prof.set(dem::StepProfile::name(k), sim.profile().seconds[k]);
+    Json &tp = r["throughput"];
+    tp.set("stage", "loading schedule (this process)");
+    tp.set("members", sim.particles.n_members());
+    tp.set("bonds", sim.bonds()->size());
+    tp.set("steps", static_cast<double>(loading_steps));
+    tp.set("wall_clock_s", loading_wall);
+    tp.set("member_steps_per_second",
+           loading_wall > 0.0 ? sim.particles.n_members() *
+                                  static_cast<double>(loading_steps) / loading_wall :
+                                0.0);
+    tp.set("threads", dem::n_threads());
     finish(ctx, ctx.info.plots, peak_stage);
   }
 

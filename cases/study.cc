@@ -649,6 +649,13 @@ namespace rockfill::cases
               fs::create_directories(logs);
               std::vector<std::string> args = {exe, "run", st.base_scene, "--output", dir,
                                                "--quiet"};
+              // variants at once share the cores: one thread each (several
+              // multithreaded runs on the same cores wait at every barrier)
+              if (st.jobs > 1)
+                {
+                  args.push_back("--threads");
+                  args.push_back("1");
+                }
               auto add = [&](const Assignment &a) {
                 args.push_back("--set");
                 args.push_back(a.path() + "=" + a.value);

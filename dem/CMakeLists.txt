@@ -17,3 +17,8 @@ add_library(rockfill_dem STATIC
 )
 target_include_directories(rockfill_dem PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(rockfill_dem PUBLIC Eigen3::Eigen Boost::boost Boost::serialization)
+if(ROCKFILL_OPENMP)
+  # dem/parallel.h: the parallel loops and thread-count independent sums
+  target_link_libraries(rockfill_dem PUBLIC OpenMP::OpenMP_CXX)
+  target_compile_definitions(rockfill_dem PUBLIC ROCKFILL_WITH_OPENMP)
+endif()

@@ -8,6 +8,8 @@
 // Torques about the member centres: on b, -a_b Fs + M; on a, -a_a Fs - M.
 #include "bond_set.h"
 
+#include "thread_loads.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -45,6 +47,7 @@ namespace rockfill::dem
     stress_ratio.push_back(0.0);
     broken_at_step.push_back(0);
     fresh.push_back(1);
+    prepared_ = false;
     return size() - 1;
   }
 
@@ -58,75 +61,116 @@ namespace rockfill::dem
     std::fill(ks.begin(), ks.end(), ks_new);
     std::fill(sigma_c.begin(), sigma_c.end(), sigma);
     std::fill(tau_c.begin(), tau_c.end(), tau);
+    prepared_ = false;
+  }
+
+  void
+  BondSet<2>::prepare(const unsigned n_members)
+  {
+    const unsigned n = size();
+    coef_.resize(n);
+    for (unsigned k = 0; k < n; ++k)
+      {
+    coef_[k] = BondConstants2D::of(kn[k], ks[k], section[k], sigma_c[k], tau_c[k]);
+      }
+    broke_.assign(n, 0);
+    prepared_         = true;
+    prepared_members_ = n_members;
   }
 
   BondTally
   BondSet<2>::compute_forces(Particles<2>       &p,
                              const double        dt,
                              const unsigned long step,
-                             const bool          diagnostics)
+                             const bool          diagnostics,
+                             ThreadLoads<2>     &loads)
   {
     using V = Vec<2>;
-    BondTally t;
     newly_broken.clear();
-    const unsigned n = size();
-    for (unsigned k = 0; k < n; ++k)
-      {
-        if (state[k] != BondState::intact)
-          continue;
-        const unsigned ia = a[k], ib = b[k];
-        const V        d    = p.mx[ib] - p.mx[ia];
-        const double   dist = d.norm();
-        const V        nrm  = d / dist;
-        const V        tan(-nrm.y(), nrm.x());
-        const double   overlap = p.radius[ia] + p.radius[ib] - dist;
-        const double   aa = p.radius[ia] - 0.5 * overlap;
-        const double   ab = p.radius[ib] - 0.5 * overlap;
-        const V        dv = p.mv[ib] - p.mv[ia];
-        const double   vn = dv.dot(nrm);
-        const double   vt = dv.dot(tan) - (p.mw[ia] * aa + p.mw[ib] * ab);
-        const double   dw = p.mw[ib] - p.mw[ia];
-        const double      h = fresh[k] ? 0.0 : dt;
-        fresh[k]            = 0;
-        const BondCheck2D c =
-          parallel_bond_2d(vn, vt, dw, h, kn[k], ks[k], section[k],
-                           sigma_c[k], tau_c[k], load[k]);
-        if (c.state != BondState::intact)
-          {
-            // the bond is gone at once: no load from it in this step
-            state[k]          = c.state;
-            load[k]           = BondLoad2D{};
-            stress_ratio[k]   = 1.0;
-            broken_at_step[k] = step;
-            newly_broken.push_back(k);
-            ++n_broken_;
-            ++t.n_broken_now;
+    if (!prepared_ || prepared_members_ != p.n_members() || coef_.size() != size())
+      prepare(p.n_members());
+    const unsigned n   = size();
+    const V       *mx  = p.mx.data();
+    const V       *mv  = p.mv.data();
+    const double  *mw  = p.mw.data();
+    const double  *rad = p.radius.data();
+
+    // bonds split into equal ranges, one per thread; range t adds its
+    // loads into loads.force(t) (thread_loads.h)
+    const unsigned         T = loads.threads();
+    std::vector<BondTally> part(T);
+    for_each_range(T, n, nullptr, [&](const unsigned t, const unsigned k0, const unsigned k1) {
+      V         *mf = loads.force(t);
+      double    *mt = loads.torque(t);
+      BondTally &pt = part[t];
+      for (unsigned k = k0; k < k1; ++k)
+        {
+          if (state[k] != BondState::intact)
             continue;
-          }
-        const double ratio = std::max(c.sigma / sigma_c[k], c.tau / tau_c[k]);
-        stress_ratio[k]    = ratio;
-        t.max_stress_ratio = std::max(t.max_stress_ratio, ratio);
-        const BondLoad2D &l = load[k];
-        const V           F = -l.fn * nrm + l.fs * tan;
-        p.mforce[ib] += F;
-        p.mforce[ia] -= F;
-        p.mtorque[ib] += -ab * l.fs + l.m;
-        p.mtorque[ia] += -aa * l.fs - l.m;
-        if (diagnostics)
-          {
-            const double f = F.norm();
-            if (f > 0.0)
-              {
-                t.sum_force += f;
-                ++t.n_loaded;
-              }
-            // E = Fn^2/(2 kn A) + Fs^2/(2 ks A) + M^2/(2 kn I)
-            const BondSection2D &s = section[k];
-            t.elastic_energy += 0.5 * l.fn * l.fn / (kn[k] * s.area) +
-                                (ks[k] > 0 ? 0.5 * l.fs * l.fs / (ks[k] * s.area) : 0.0) +
-                                0.5 * l.m * l.m / (kn[k] * s.inertia);
-          }
+          const unsigned ia = a[k], ib = b[k];
+          const V        d    = mx[ib] - mx[ia];
+          const double   dist = d.norm();
+          const V        nrm  = d * (1.0 / dist);
+          const V        tan(-nrm.y(), nrm.x());
+          const double   overlap = rad[ia] + rad[ib] - dist;
+          const double   aa = rad[ia] - 0.5 * overlap;
+          const double   ab = rad[ib] - 0.5 * overlap;
+          const V        dv = mv[ib] - mv[ia];
+          const double   vn = dv.dot(nrm);
+          const double   vt = dv.dot(tan) - (mw[ia] * aa + mw[ib] * ab);
+          const double   dw = mw[ib] - mw[ia];
+          const double   h  = fresh[k] ? 0.0 : dt;
+          fresh[k]          = 0;
+          const BondConstants2D &c = coef_[k];
+          BondLoad2D            &l = load[k];
+          const BondCheck2D      r = parallel_bond_2d(vn, vt, dw, h, c, l);
+          if (r.state != BondState::intact)
+            {
+              // the bond is gone at once: no load from it in this step
+              state[k]          = r.state;
+              l                 = BondLoad2D{};
+              stress_ratio[k]   = 1.0;
+              broken_at_step[k] = step;
+              broke_[k]         = 1;
+              ++pt.n_broken_now;
+              continue;
+            }
+          const double ratio  = std::max(r.sigma, r.tau);
+          stress_ratio[k]     = ratio;
+          pt.max_stress_ratio = std::max(pt.max_stress_ratio, ratio);
+          const V F           = -l.fn * nrm + l.fs * tan;
+          mf[ib] += F;
+          mf[ia] -= F;
+          mt[ib] += -ab * l.fs + l.m;
+          mt[ia] += -aa * l.fs - l.m;
+          if (diagnostics)
+            {
+              const double f = F.norm();
+              if (f > 0.0)
+                {
+                  pt.sum_force += f;
+                  ++pt.n_loaded;
+                }
+              // E = Fn^2/(2 kn A) + Fs^2/(2 ks A) + M^2/(2 kn I)
+              pt.elastic_energy += 0.5 * l.fn * l.fn / c.kna +
+                                   (c.ksa > 0 ? 0.5 * l.fs * l.fs / c.ksa : 0.0) +
+                                   0.5 * l.m * l.m / c.kni;
+            }
+        }
+    });
+    BondTally tally;
+    for (const BondTally &pt : part) // in range order: deterministic
+      tally += pt;
+    if (tally.n_broken_now > 0)
+      {
+        for (unsigned k = 0; k < n; ++k)
+          if (broke_[k])
+            {
+              newly_broken.push_back(k);
+              broke_[k] = 0;
+            }
+        n_broken_ += tally.n_broken_now;
       }
-    return t;
+    return tally;
   }
 } // namespace rockfill::dem

@@ -3,6 +3,7 @@
 
 #include "parallel_bond.h"
 #include "particles.h"
+#include "thread_loads.h"
 
 #include <vector>
 
@@ -26,6 +27,19 @@ namespace rockfill::dem
     double        elastic_energy   = 0.0; ///< J (only with diagnostics)
     double        sum_force        = 0.0; ///< sum of |F| of intact bonds
     unsigned long n_loaded         = 0;   ///< intact bonds with a load
+
+    /// combines the tallies of two sets of bonds (sums; max of the ratio)
+    BondTally &
+    operator+=(const BondTally &o)
+    {
+      n_broken_now += o.n_broken_now;
+      max_stress_ratio = max_stress_ratio > o.max_stress_ratio ? max_stress_ratio :
+                                                                 o.max_stress_ratio;
+      elastic_energy += o.elastic_energy;
+      sum_force += o.sum_force;
+      n_loaded += o.n_loaded;
+      return *this;
+    }
   };
 
   template <int dim>
@@ -68,6 +82,7 @@ namespace rockfill::dem
     void
     restore(const unsigned k, const BondLoad2D &l, const BondState st)
     {
+      prepared_ = false;
       load[k]  = l;
       fresh[k] = 0;
       if (state[k] == BondState::intact && st != BondState::intact)
@@ -80,16 +95,26 @@ namespace rockfill::dem
     void
     set_properties(double kn, double ks, double sigma_c, double tau_c);
 
+    /// Call after writing the per-bond arrays (kn, ks, section, sigma_c,
+    /// tau_c) directly: the force loop's derived coefficients are then
+    /// recomputed (Simulation::properties_changed() calls it).
+    void
+    invalidate()
+    {
+      prepared_ = false;
+    }
+
     /**
      * Adds the bond loads of step n to the member loads, advances the
      * bond histories by dt and breaks bonds that reach their strength.
      * The indices of bonds broken in this call are in newly_broken.
      */
     BondTally
-    compute_forces(Particles<2> &particles,
-                   double        dt,
-                   unsigned long step,
-                   bool          diagnostics);
+    compute_forces(Particles<2>   &particles,
+                   double          dt,
+                   unsigned long   step,
+                   bool            diagnostics,
+                   ThreadLoads<2> &loads);
 
     // ---- per bond ------------------------------------------------------
     std::vector<unsigned>      a, b;    ///< the members
@@ -115,5 +140,12 @@ namespace rockfill::dem
 
   private:
     unsigned long n_broken_ = 0;
+
+    void
+    prepare(unsigned n_members);
+    bool                       prepared_ = false;
+    unsigned                   prepared_members_ = 0;
+    std::vector<BondConstants2D> coef_; ///< derived from the arrays
+    std::vector<unsigned char> broke_; ///< broke in this update
   };
 } // namespace rockfill::dem

@@ -169,6 +169,8 @@ namespace rockfill::dem
   {
     ar &a &b &grain &section &kn &ks &sigma_c &tau_c &load &state;
     ar &stress_ratio &broken_at_step &fresh &newly_broken  &n_broken_;
+    if constexpr (Archive::is_loading::value)
+      prepared_ = false; // derived coefficients, recomputed at the next update
   }
 
   template <class Archive>

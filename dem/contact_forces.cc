@@ -12,6 +12,7 @@
 #include "contact_forces.h"
 
 #include "geometry.h"
+#include "thread_loads.h"
 
 #include <cmath>
 
@@ -25,6 +26,7 @@ namespace rockfill::dem
                     NeighborList<2>     &nl,
                     const LinearContact &law,
                     const double         dt,
+                    ThreadLoads<2>      &loads,
                     ContactTally        &tally)
     {
       using V            = Vec<2>;
@@ -34,8 +36,6 @@ namespace rockfill::dem
       const double  *mw  = p.mw.data();
       const double  *rad = p.radius.data();
       const double  *bm  = p.body_mass.data();
-      V             *mf  = p.mforce.data();
-      double        *mt  = p.mtorque.data();
       const unsigned *rb = nl.row_begin.data();
       const unsigned *pj = nl.partner.data();
       double         *sh = nl.shear.data();
@@ -45,75 +45,82 @@ namespace rockfill::dem
       const double cn0 = 2.0 * law.damping_n * std::sqrt(kn * p.mass_scale);
       const double cs0 = 2.0 * law.damping_s * std::sqrt(ks * p.mass_scale);
 
-      unsigned long n_contacts = 0, n_loaded = 0;
-      double        sum_force = 0.0, energy = 0.0;
-      for (unsigned i = 0; i < n; ++i)
-        {
-          const unsigned kb = rb[i], ke = rb[i + 1];
-          if (kb == ke)
-            continue;
-          const V      xi = mx[i];
-          const V      vi = mv[i];
-          const double wi = mw[i], ri = rad[i];
-          V            fi = V::Zero();
-          double       ti = 0.0;
-          for (unsigned k = kb; k < ke; ++k)
-            {
-              const unsigned j    = pj[k];
-              const V        d    = mx[j] - xi;
-              const double   rsum = ri + rad[j];
-              const double   d2   = d.squaredNorm();
-              if (d2 >= rsum * rsum)
-                {
-                  sh[k] = 0.0; // separated: the shear spring is released
-                  continue;
-                }
-              const double dist    = std::sqrt(d2);
-              const V      nrm     = d / dist;
-              const V      tan(-nrm.y(), nrm.x());
-              const double overlap = rsum - dist;
-              const double ai = ri - 0.5 * overlap, aj = rad[j] - 0.5 * overlap;
-              const V      dv = mv[j] - vi;
-              const double vn = dv.dot(nrm);
-              const double vt = dv.dot(tan) - (wi * ai + mw[j] * aj);
-              double       cn = 0.0, cs = 0.0;
-              if constexpr (viscous)
-                {
-                  const double mc = std::sqrt(bm[i] * bm[j] / (bm[i] + bm[j]));
-                  cn              = cn0 * mc;
-                  cs              = cs0 * mc;
-                }
-              const ContactForce2D f =
-                linear_contact_2d(overlap, vn, vt, dt, kn, ks, mu, cn, cs, sh[k]);
-              const V F = f.fn * nrm + f.fs * tan;
-              fi -= F;
-              ti -= ai * f.fs;
-              mf[j] += F;
-              mt[j] -= aj * f.fs;
-              ++n_contacts;
-              if constexpr (diagnostics)
-                {
-                  if (overlap > 1e-9 * std::min(ri, rad[j]))
-                    {
-                      sum_force += F.norm();
-                      ++n_loaded;
-                    }
-                  energy += linear_contact_energy(overlap, sh[k], kn, ks);
-                }
-            }
-          mf[i] += fi;
-          mt[i] += ti;
-        }
-      tally.n_contacts += n_contacts;
-      tally.n_loaded += n_loaded;
-      tally.sum_force += sum_force;
-      tally.elastic_energy += energy;
+      // rows split into ranges of about equal pair counts, one per thread;
+      // range t adds its loads into loads.force(t) (thread_loads.h)
+      const unsigned            T = loads.threads();
+      std::vector<ContactTally> part(T);
+      for_each_range(T, n, rb, [&](const unsigned t, const unsigned r0, const unsigned r1) {
+        loads.zero(t);
+        V      *mf = loads.force(t);
+        double *mt = loads.torque(t);
+        unsigned long n_contacts = 0, n_loaded = 0;
+        double        sum_force = 0.0, energy = 0.0;
+        for (unsigned i = r0; i < r1; ++i)
+          {
+            const unsigned kb = rb[i], ke = rb[i + 1];
+            if (kb == ke)
+              continue;
+            const V      xi = mx[i];
+            const V      vi = mv[i];
+            const double wi = mw[i], ri = rad[i];
+            V            fi = V::Zero();
+            double       ti = 0.0;
+            for (unsigned k = kb; k < ke; ++k)
+              {
+                const unsigned j    = pj[k];
+                const V        d    = mx[j] - xi;
+                const double   rsum = ri + rad[j];
+                const double   d2   = d.squaredNorm();
+                if (d2 >= rsum * rsum)
+                  {
+                    sh[k] = 0.0; // separated: the shear spring is released
+                    continue;
+                  }
+                const double dist    = std::sqrt(d2);
+                const V      nrm     = d / dist;
+                const V      tan(-nrm.y(), nrm.x());
+                const double overlap = rsum - dist;
+                const double ai = ri - 0.5 * overlap, aj = rad[j] - 0.5 * overlap;
+                const V      dv = mv[j] - vi;
+                const double vn = dv.dot(nrm);
+                const double vt = dv.dot(tan) - (wi * ai + mw[j] * aj);
+                double       cn = 0.0, cs = 0.0;
+                if constexpr (viscous)
+                  {
+                    const double mc = std::sqrt(bm[i] * bm[j] / (bm[i] + bm[j]));
+                    cn              = cn0 * mc;
+                    cs              = cs0 * mc;
+                  }
+                const ContactForce2D f =
+                  linear_contact_2d(overlap, vn, vt, dt, kn, ks, mu, cn, cs, sh[k]);
+                const V F = f.fn * nrm + f.fs * tan;
+                fi -= F;
+                ti -= ai * f.fs;
+                mf[j] += F;
+                mt[j] -= aj * f.fs;
+                ++n_contacts;
+                if constexpr (diagnostics)
+                  {
+                    if (overlap > 1e-9 * std::min(ri, rad[j]))
+                      {
+                        sum_force += F.norm();
+                        ++n_loaded;
+                      }
+                    energy += linear_contact_energy(overlap, sh[k], kn, ks);
+                  }
+              }
+            mf[i] += fi;
+            mt[i] += ti;
+          }
+        part[t].n_contacts     = n_contacts;
+        part[t].n_loaded       = n_loaded;
+        part[t].sum_force      = sum_force;
+        part[t].elastic_energy = energy;
+      });
+      for (const ContactTally &pt : part) // in range order: deterministic
+        tally += pt;
     }
 
-    // Member-wall contacts: n from the closest wall point towards the member
-    // centre; the member is the second body, the wall the first, moving at
-    // the wall velocity. The contact point is in the middle of the overlap,
-    // at the arm a = r - d/2 from the member centre along -n.
     template <bool diagnostics>
     void
     wall_pairs_2d(Particles<2>          &p,
@@ -195,24 +202,25 @@ namespace rockfill::dem
                             std::vector<Wall<2>> &walls,
                             const LinearContact  &law,
                             const double          dt,
-                            const bool            diagnostics)
+                            const bool            diagnostics,
+                            ThreadLoads<2>       &loads)
   {
     ContactTally tally;
     const bool   viscous = law.viscous();
     if (diagnostics)
       {
         if (viscous)
-          member_pairs_2d<true, true>(p, nl, law, dt, tally);
+          member_pairs_2d<true, true>(p, nl, law, dt, loads, tally);
         else
-          member_pairs_2d<false, true>(p, nl, law, dt, tally);
+          member_pairs_2d<false, true>(p, nl, law, dt, loads, tally);
         wall_pairs_2d<true>(p, nl, walls, dt, tally);
       }
     else
       {
         if (viscous)
-          member_pairs_2d<true, false>(p, nl, law, dt, tally);
+          member_pairs_2d<true, false>(p, nl, law, dt, loads, tally);
         else
-          member_pairs_2d<false, false>(p, nl, law, dt, tally);
+          member_pairs_2d<false, false>(p, nl, law, dt, loads, tally);
         wall_pairs_2d<false>(p, nl, walls, dt, tally);
       }
     return tally;

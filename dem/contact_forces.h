@@ -5,6 +5,7 @@
 #include "contact_law.h"
 #include "neighbor_list.h"
 #include "particles.h"
+#include "thread_loads.h"
 #include "wall.h"
 
 #include <vector>
@@ -22,6 +23,17 @@ namespace rockfill::dem
     double        sum_force       = 0.0;
     unsigned long n_loaded        = 0; ///< the contacts in sum_force
     double        elastic_energy  = 0.0; ///< J (only with diagnostics)
+
+    ContactTally &
+    operator+=(const ContactTally &o)
+    {
+      n_contacts += o.n_contacts;
+      n_wall_contacts += o.n_wall_contacts;
+      sum_force += o.sum_force;
+      n_loaded += o.n_loaded;
+      elastic_energy += o.elastic_energy;
+      return *this;
+    }
   };
 
   /**
@@ -29,8 +41,11 @@ namespace rockfill::dem
    * (mforce, mtorque) and on the walls (force, stiffness, n_contacts), and
    * advances the shear histories by dt.
    *
-   * The member loads must have been cleared. With `diagnostics` the tally
-   * also sums |F| and the stored elastic energy (a few percent slower).
+   * The member loads must have been cleared and `loads` begun for this
+   * step (member pairs run on loads.threads() threads, the walls on one;
+   * loads.reduce() completes the member loads). With `diagnostics` the
+   * tally also sums |F| and the stored elastic energy (a few percent
+   * slower).
    */
   template <int dim>
   ContactTally
@@ -39,7 +54,8 @@ namespace rockfill::dem
                          std::vector<Wall<dim>> &walls,
                          const LinearContact    &law,
                          double                  dt,
-                         bool                    diagnostics);
+                         bool                    diagnostics,
+                         ThreadLoads<dim>       &loads);
 
   /// One current member-member contact, for output (force chains).
   template <int dim>

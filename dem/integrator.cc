@@ -1,6 +1,8 @@
 // Leapfrog integration with local damping (physics.md §1).
 #include "integrator.h"
 
+#include "parallel.h"
+
 #include <cmath>
 
 namespace rockfill::dem
@@ -26,13 +28,12 @@ namespace rockfill::dem
                       const double   dt,
                       const bool     diagnostics)
   {
-    IntegrationTally t;
     const double     dt_mid = 0.5 * (dt_prev + dt);
     // density scaling: inertial mass = mass_scale x mass (gravity: real)
     const double     inv_scale = 1.0 / p.mass_scale;
-    const unsigned   nb     = p.n_bodies();
-    for (unsigned b = 0; b < nb; ++b)
-      {
+    // bodies in parallel; the tallies summed in fixed blocks (parallel.h)
+    const IntegrationTally t = deterministic_reduce<IntegrationTally>(
+      p.n_bodies(), [&](IntegrationTally &part, const unsigned b) {
         const double m  = p.mass[b];
         Vec<2>       F  = p.force[b] + m * g;
         double       M  = p.torque[b];
@@ -40,8 +41,8 @@ namespace rockfill::dem
         const double w0 = p.w[b];
         if (diagnostics && p.inv_mass[b] > 0.0) // not for prescribed bodies
           {
-            t.sum_unbalanced += F.norm();
-            ++t.n_free;
+            part.sum_unbalanced += F.norm();
+            ++part.n_free;
           }
         if (alpha > 0.0)
           {
@@ -56,15 +57,15 @@ namespace rockfill::dem
             // energies at step n: velocities as the mean of the half steps
             const Vec<2> vn = 0.5 * (v0 + v1);
             const double wn = 0.5 * (w0 + w1);
-            t.kinetic_energy += // of the real masses
+            part.kinetic_energy += // of the real masses
               0.5 * m * vn.squaredNorm() + 0.5 * p.inertia[b] * wn * wn;
-            t.gravity_energy -= m * g.dot(p.x[b]);
+            part.gravity_energy -= m * g.dot(p.x[b]);
           }
         p.v[b] = v1;
         p.w[b] = w1;
         p.x[b] += dt * v1;
         p.q[b] += dt * w1;
-      }
+      });
     return t;
   }
 } // namespace rockfill::dem

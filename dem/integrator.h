@@ -13,6 +13,16 @@ namespace rockfill::dem
     unsigned n_free         = 0;   ///< bodies whose motion is not prescribed
     double kinetic_energy = 0.0; ///< J, at step n (mean of half steps)
     double gravity_energy = 0.0; ///< -sum m g.x at step n, J
+
+    IntegrationTally &
+    operator+=(const IntegrationTally &o)
+    {
+      sum_unbalanced += o.sum_unbalanced;
+      n_free += o.n_free;
+      kinetic_energy += o.kinetic_energy;
+      gravity_energy += o.gravity_energy;
+      return *this;
+    }
   };
 
   /**

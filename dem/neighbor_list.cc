@@ -2,6 +2,7 @@
 #include "neighbor_list.h"
 
 #include "geometry.h"
+#include "parallel.h"
 
 #include <algorithm>
 #include <cmath>
@@ -20,9 +21,23 @@ namespace rockfill::dem
       return true;
     const double limit2 = 0.25 * skin_ * skin_;
     const unsigned n    = p.n_members();
-    for (unsigned i = 0; i < n; ++i)
+    // a flag per block of members (any thread count: the same answer)
+    struct Moved
+    {
+      bool any = false;
+      Moved &
+      operator+=(const Moved &o)
+      {
+        any = any || o.any;
+        return *this;
+      }
+    };
+    const Moved moved = deterministic_reduce<Moved>(n, [&](Moved &m, const unsigned i) {
       if ((p.mx[i] - x_at_build_[i]).squaredNorm() > limit2)
-        return true;
+        m.any = true;
+    });
+    if (moved.any)
+      return true;
     for (std::size_t w = 0; w < walls.size(); ++w)
       if ((walls[w].a - wall_a_at_build_[w]).squaredNorm() > limit2 ||
           (walls[w].b - wall_b_at_build_[w]).squaredNorm() > limit2)
@@ -113,50 +128,66 @@ namespace rockfill::dem
         cell_members_[fill[cell_of_[i]]++] = i;
     }
 
-    // --- rows -----------------------------------------------------------
-    partner.reserve(static_cast<std::size_t>(n) * 4);
+    // --- rows, in chunks of consecutive members (in parallel) -----------
+    // Each chunk collects its rows into its own buffer; the buffers are
+    // joined in chunk order, so the lists do not depend on the threads.
+    const unsigned chunk    = 1024;
+    const unsigned n_chunks = (n + chunk - 1) / chunk;
+    chunk_partner_.resize(n_chunks);
+    const auto *cs = cell_start_.data();
+    const auto *cm = cell_members_.data();
+    parallel_for(n_chunks, [&](const unsigned c) {
+      auto &out = chunk_partner_[c];
+      out.clear();
+      std::vector<unsigned> row;
+      const unsigned        end = std::min(n, (c + 1) * chunk);
+      for (unsigned i = c * chunk; i < end; ++i)
+        {
+          const long   cx = cell_of_[i] % nx, cy = cell_of_[i] / nx;
+          const double ri = p.radius[i];
+          const auto   bi = p.body[i];
+          row.clear();
+          for (long y = std::max(0L, cy - 1); y <= std::min(ny - 1, cy + 1); ++y)
+            for (long x = std::max(0L, cx - 1); x <= std::min(nx - 1, cx + 1); ++x)
+              {
+                const unsigned cc = static_cast<unsigned>(y * nx + x);
+                for (unsigned k = cs[cc]; k < cs[cc + 1]; ++k)
+                  {
+                    const unsigned j = cm[k];
+                    if (j <= i || p.body[j] == bi)
+                      continue;
+                    const double reach = ri + p.radius[j] + skin_;
+                    if ((p.mx[j] - p.mx[i]).squaredNorm() < reach * reach)
+                      row.push_back(j);
+                  }
+              }
+          std::sort(row.begin(), row.end());
+          row_begin[i + 1] = static_cast<unsigned>(row.size()); // count
+          out.insert(out.end(), row.begin(), row.end());
+        }
+    });
     for (unsigned i = 0; i < n; ++i)
-      {
-        row_begin[i] = static_cast<unsigned>(partner.size());
-        const long   cx = cell_of_[i] % nx, cy = cell_of_[i] / nx;
-        const double ri = p.radius[i];
-        const auto   bi = p.body[i];
-        row_scratch_.clear();
-        for (long y = std::max(0L, cy - 1); y <= std::min(ny - 1, cy + 1); ++y)
-          for (long x = std::max(0L, cx - 1); x <= std::min(nx - 1, cx + 1); ++x)
-            {
-              const unsigned c = static_cast<unsigned>(y * nx + x);
-              for (unsigned k = cell_start_[c]; k < cell_start_[c + 1]; ++k)
-                {
-                  const unsigned j = cell_members_[k];
-                  if (j <= i || p.body[j] == bi)
-                    continue;
-                  const double reach = ri + p.radius[j] + skin_;
-                  if ((p.mx[j] - p.mx[i]).squaredNorm() < reach * reach)
-                    row_scratch_.push_back(j);
-                }
-            }
-        std::sort(row_scratch_.begin(), row_scratch_.end());
-        partner.insert(partner.end(), row_scratch_.begin(), row_scratch_.end());
-      }
-    row_begin[n] = static_cast<unsigned>(partner.size());
+      row_begin[i + 1] += row_begin[i];
+    partner.resize(row_begin[n]);
+    for (unsigned c = 0; c < n_chunks; ++c)
+      std::copy(chunk_partner_[c].begin(), chunk_partner_[c].end(),
+                partner.begin() + row_begin[c * chunk]);
     shear.assign(partner.size(), History{});
 
     // --- history transfer: merge the sorted old and new rows -------------
     if (!have_old)
       return;
-    for (unsigned i = 0; i < n; ++i)
-      {
-        unsigned       ko = old_row_begin_[i];
-        const unsigned eo = old_row_begin_[i + 1];
-        for (unsigned k = row_begin[i]; k < row_begin[i + 1] && ko < eo; ++k)
-          {
-            while (ko < eo && old_partner_[ko] < partner[k])
-              ++ko;
-            if (ko < eo && old_partner_[ko] == partner[k])
-              shear[k] = old_shear_[ko];
-          }
-      }
+    parallel_for(n, [&](const unsigned i) {
+      unsigned       ko = old_row_begin_[i];
+      const unsigned eo = old_row_begin_[i + 1];
+      for (unsigned k = row_begin[i]; k < row_begin[i + 1] && ko < eo; ++k)
+        {
+          while (ko < eo && old_partner_[ko] < partner[k])
+            ++ko;
+          if (ko < eo && old_partner_[ko] == partner[k])
+            shear[k] = old_shear_[ko];
+        }
+    });
   }
 
   template <int dim>

@@ -109,6 +109,6 @@ namespace rockfill::dem
     std::vector<unsigned> cell_start_, cell_members_, cell_of_;
     std::vector<unsigned> old_row_begin_, old_partner_;
     std::vector<History>  old_shear_;
-    std::vector<unsigned> row_scratch_;
+    std::vector<std::vector<unsigned>> chunk_partner_;
   };
 } // namespace rockfill::dem

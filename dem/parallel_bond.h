@@ -62,6 +62,24 @@ namespace rockfill::dem
     BondState state;
   };
 
+  /// The constants of a bond's update (no divisions in the force loop):
+  /// kn A, ks A, kn I, 1/A, R/I, 1/sigma_c, 1/tau_c.
+  struct BondConstants2D
+  {
+    double kna, ksa, kni, inv_area, r_over_i, inv_sigma_c, inv_tau_c;
+
+    static BondConstants2D
+    of(const double         kn,
+       const double         ks,
+       const BondSection2D &s,
+       const double         sigma_c,
+       const double         tau_c)
+    {
+      return {kn * s.area, ks * s.area,         kn * s.inertia, 1.0 / s.area,
+              s.radius / s.inertia, 1.0 / sigma_c, 1.0 / tau_c};
+    }
+  };
+
   /**
    * @brief Incremental update of a 2D parallel bond and its failure test
    * (Potyondy & Cundall 2004; physics.md §2).
@@ -74,7 +92,31 @@ namespace rockfill::dem
    *   sigma = Fn/A + |M| R/I,  tau = |Fs|/A;
    * the bond breaks in tension if sigma >= sigma_c, otherwise in shear if
    * tau >= tau_c (constant shear strength, PC2004). kn, ks in N/m^3.
+   * Returns sigma/sigma_c and tau/tau_c in BondCheck2D::sigma, tau.
    */
+  inline BondCheck2D
+  parallel_bond_2d(const double           vn,
+                   const double           vt,
+                   const double           dw,
+                   const double           dt,
+                   const BondConstants2D &c,
+                   BondLoad2D            &load)
+  {
+    load.fn += c.kna * vn * dt;
+    load.fs -= c.ksa * vt * dt;
+    load.m -= c.kni * dw * dt;
+    const double rs = (load.fn * c.inv_area + std::abs(load.m) * c.r_over_i) * c.inv_sigma_c;
+    const double rt = std::abs(load.fs) * c.inv_area * c.inv_tau_c;
+    BondState    state = BondState::intact;
+    if (rs >= 1.0)
+      state = BondState::tension;
+    else if (rt >= 1.0)
+      state = BondState::shear;
+    return {rs, rt, state};
+  }
+
+  /// The same update from the bond's properties: BondCheck2D::sigma and
+  /// tau are then the stresses (Pa).
   inline BondCheck2D
   parallel_bond_2d(const double         vn,
                    const double         vt,
@@ -87,16 +129,10 @@ namespace rockfill::dem
                    const double         tau_c,
                    BondLoad2D          &load)
   {
-    load.fn += kn * s.area * vn * dt;
-    load.fs -= ks * s.area * vt * dt;
-    load.m -= kn * s.inertia * dw * dt;
-    const double sigma = load.fn / s.area + std::abs(load.m) * s.radius / s.inertia;
-    const double tau   = std::abs(load.fs) / s.area;
-    BondState    state = BondState::intact;
-    if (sigma >= sigma_c)
-      state = BondState::tension;
-    else if (tau >= tau_c)
-      state = BondState::shear;
-    return {sigma, tau, state};
+    BondCheck2D c =
+      parallel_bond_2d(vn, vt, dw, dt, BondConstants2D::of(kn, ks, s, sigma_c, tau_c), load);
+    c.sigma *= sigma_c;
+    c.tau *= tau_c;
+    return c;
   }
 } // namespace rockfill::dem

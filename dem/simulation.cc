@@ -71,6 +71,8 @@ namespace rockfill::dem
   Simulation<dim>::properties_changed()
   {
     reset_time_step_ = true;
+    if (bonds_)
+      bonds_->invalidate(); // per-bond arrays may have been written
     if (initialised_)
       update_time_step();
   }
@@ -278,17 +280,25 @@ namespace rockfill::dem
     particles.clear_member_loads();
     for (auto &w : walls)
       w.clear_loads();
-    last_tally_ =
-      compute_contact_forces(particles, neighbors_, walls, contact, dt_, diag);
+    // the force passes run on all threads for a large model (thread_loads.h)
+    thread_loads_.begin(particles, particles.n_members() >= parallel_threshold ?
+                                     static_cast<unsigned>(n_threads()) :
+                                     1u);
+    last_tally_ = compute_contact_forces(particles, neighbors_, walls, contact, dt_,
+                                         diag, thread_loads_);
     profile_.seconds[StepProfile::contact_forces] += seconds_since(t0);
 
     BondTally bond_tally;
     if (bonds_)
       {
         t0         = Clock::now();
-        bond_tally = bonds_->compute_forces(particles, dt_, n_steps_, diag);
+        bond_tally = bonds_->compute_forces(particles, dt_, n_steps_, diag, thread_loads_);
         profile_.seconds[StepProfile::bond_forces] += seconds_since(t0);
       }
+
+    t0 = Clock::now();
+    thread_loads_.reduce(); // the member loads complete
+    profile_.seconds[StepProfile::contact_forces] += seconds_since(t0);
 
     t0 = Clock::now();
     for (auto &h : post_force_hooks)

@@ -271,6 +271,7 @@ namespace rockfill::dem
 
     NeighborList<dim> neighbors_;
     std::unique_ptr<BondSet<dim>> bonds_;
+    ThreadLoads<dim>  thread_loads_; ///< scratch of the force passes
     CriticalStep      critical_;
     Diagnostics       diagnostics_;
     ContactTally      last_tally_;

@@ -73,11 +73,13 @@ TEST_CASE("crushing: h0 is the grain's height between the platens", "[crushing]"
   CHECK(r.h0 == Approx(4.0 * std::sqrt(3.0) * rm + 2.0 * rm).epsilon(1e-9));
   REQUIRE(!r.curve.empty());
   CHECK(r.curve.front()[1] == Approx(0.0).margin(1e-3 * r.F_f)); // starts unloaded
-  // up to the split the recorded curve reaches F_f (it is sampled every
-  // h0/4000 of travel); after the split the fragments are squeezed further
+  // up to the travel of F_f the recorded curve (sampled every few steps)
+  // stays at or below F_f, and comes within 5 % of it; after the split the
+  // fragments are squeezed further and may carry more (the platen moves at
+  // constant speed, so travel orders the samples)
   double fmax = 0.0;
   for (const auto &p : r.curve)
-    if (p[0] <= r.displacement_at_F_f * 1.001)
+    if (p[0] <= r.displacement_at_F_f)
       fmax = std::max(fmax, p[1]);
   CHECK(fmax <= r.F_f);
   CHECK(fmax == Approx(r.F_f).epsilon(0.05));
