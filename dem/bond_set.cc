@@ -102,24 +102,28 @@ namespace rockfill::dem
     for_each_range(T, n, nullptr, [&](const unsigned t, const unsigned k0, const unsigned k1) {
       V         *mf = loads.force(t);
       double    *mt = loads.torque(t);
-      BondTally &pt = part[t];
+      BondTally  pt; // local: stores through mf/mt cannot touch it
+      // local copies of the captured values (see contact_forces.cc)
+      const V *const      mx_ = mx, *const mv_ = mv;
+      const double *const mw_ = mw, *const rad_ = rad;
+      const double        dt_ = dt;
       for (unsigned k = k0; k < k1; ++k)
         {
           if (state[k] != BondState::intact)
             continue;
           const unsigned ia = a[k], ib = b[k];
-          const V        d    = mx[ib] - mx[ia];
+          const V        d    = mx_[ib] - mx_[ia];
           const double   dist = d.norm();
           const V        nrm  = d * (1.0 / dist);
           const V        tan(-nrm.y(), nrm.x());
-          const double   overlap = rad[ia] + rad[ib] - dist;
-          const double   aa = rad[ia] - 0.5 * overlap;
-          const double   ab = rad[ib] - 0.5 * overlap;
-          const V        dv = mv[ib] - mv[ia];
+          const double   overlap = rad_[ia] + rad_[ib] - dist;
+          const double   aa = rad_[ia] - 0.5 * overlap;
+          const double   ab = rad_[ib] - 0.5 * overlap;
+          const V        dv = mv_[ib] - mv_[ia];
           const double   vn = dv.dot(nrm);
-          const double   vt = dv.dot(tan) - (mw[ia] * aa + mw[ib] * ab);
-          const double   dw = mw[ib] - mw[ia];
-          const double   h  = fresh[k] ? 0.0 : dt;
+          const double   vt = dv.dot(tan) - (mw_[ia] * aa + mw_[ib] * ab);
+          const double   dw = mw_[ib] - mw_[ia];
+          const double   h  = fresh[k] ? 0.0 : dt_;
           fresh[k]          = 0;
           const BondConstants2D &c = coef_[k];
           BondLoad2D            &l = load[k];
@@ -157,6 +161,7 @@ namespace rockfill::dem
                                    0.5 * l.m * l.m / c.kni;
             }
         }
+      part[t] = pt;
     });
     BondTally tally;
     for (const BondTally &pt : part) // in range order: deterministic

@@ -53,46 +53,53 @@ namespace rockfill::dem
         loads.zero(t);
         V      *mf = loads.force(t);
         double *mt = loads.torque(t);
+        // local copies: the stores through mf/mt could alias the captured
+        // doubles, which would then be reloaded at every pair
+        const V *const        mx_ = mx, *const mv_ = mv;
+        const double *const   mw_ = mw, *const rad_ = rad, *const bm_ = bm;
+        const unsigned *const rb_ = rb, *const pj_ = pj;
+        double *const         sh_ = sh;
+        const double kn_ = kn, ks_ = ks, mu_ = mu, cn0_ = cn0, cs0_ = cs0, dt_ = dt;
         unsigned long n_contacts = 0, n_loaded = 0;
         double        sum_force = 0.0, energy = 0.0;
         for (unsigned i = r0; i < r1; ++i)
           {
-            const unsigned kb = rb[i], ke = rb[i + 1];
+            const unsigned kb = rb_[i], ke = rb_[i + 1];
             if (kb == ke)
               continue;
-            const V      xi = mx[i];
-            const V      vi = mv[i];
-            const double wi = mw[i], ri = rad[i];
+            const V      xi = mx_[i];
+            const V      vi = mv_[i];
+            const double wi = mw_[i], ri = rad_[i];
             V            fi = V::Zero();
             double       ti = 0.0;
             for (unsigned k = kb; k < ke; ++k)
               {
-                const unsigned j    = pj[k];
-                const V        d    = mx[j] - xi;
-                const double   rsum = ri + rad[j];
+                const unsigned j    = pj_[k];
+                const V        d    = mx_[j] - xi;
+                const double   rsum = ri + rad_[j];
                 const double   d2   = d.squaredNorm();
                 if (d2 >= rsum * rsum)
                   {
-                    sh[k] = 0.0; // separated: the shear spring is released
+                    sh_[k] = 0.0; // separated: the shear spring is released
                     continue;
                   }
                 const double dist    = std::sqrt(d2);
                 const V      nrm     = d / dist;
                 const V      tan(-nrm.y(), nrm.x());
                 const double overlap = rsum - dist;
-                const double ai = ri - 0.5 * overlap, aj = rad[j] - 0.5 * overlap;
-                const V      dv = mv[j] - vi;
+                const double ai = ri - 0.5 * overlap, aj = rad_[j] - 0.5 * overlap;
+                const V      dv = mv_[j] - vi;
                 const double vn = dv.dot(nrm);
-                const double vt = dv.dot(tan) - (wi * ai + mw[j] * aj);
+                const double vt = dv.dot(tan) - (wi * ai + mw_[j] * aj);
                 double       cn = 0.0, cs = 0.0;
                 if constexpr (viscous)
                   {
-                    const double mc = std::sqrt(bm[i] * bm[j] / (bm[i] + bm[j]));
-                    cn              = cn0 * mc;
-                    cs              = cs0 * mc;
+                    const double mc = std::sqrt(bm_[i] * bm_[j] / (bm_[i] + bm_[j]));
+                    cn              = cn0_ * mc;
+                    cs              = cs0_ * mc;
                   }
                 const ContactForce2D f =
-                  linear_contact_2d(overlap, vn, vt, dt, kn, ks, mu, cn, cs, sh[k]);
+                  linear_contact_2d(overlap, vn, vt, dt_, kn_, ks_, mu_, cn, cs, sh_[k]);
                 const V F = f.fn * nrm + f.fs * tan;
                 fi -= F;
                 ti -= ai * f.fs;
@@ -101,12 +108,12 @@ namespace rockfill::dem
                 ++n_contacts;
                 if constexpr (diagnostics)
                   {
-                    if (overlap > 1e-9 * std::min(ri, rad[j]))
+                    if (overlap > 1e-9 * std::min(ri, rad_[j]))
                       {
                         sum_force += F.norm();
                         ++n_loaded;
                       }
-                    energy += linear_contact_energy(overlap, sh[k], kn, ks);
+                    energy += linear_contact_energy(overlap, sh_[k], kn_, ks_);
                   }
               }
             mf[i] += fi;

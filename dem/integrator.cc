@@ -14,8 +14,11 @@ namespace rockfill::dem
     inline double
     damped(const double f, const double v, const double alpha)
     {
+      // branch-free (the sign of F v is random from body to body); the
+      // same values as f (1 -+ alpha) or f: 1 - alpha*(+-1 or 0) is exact
       const double fv = f * v;
-      return fv > 0.0 ? f * (1.0 - alpha) : (fv < 0.0 ? f * (1.0 + alpha) : f);
+      const double s  = static_cast<double>((fv > 0.0) - (fv < 0.0));
+      return f * (1.0 - alpha * s);
     }
   } // namespace
 
@@ -33,7 +36,8 @@ namespace rockfill::dem
     const double     inv_scale = 1.0 / p.mass_scale;
     // bodies in parallel; the tallies summed in fixed blocks (parallel.h)
     const IntegrationTally t = deterministic_reduce<IntegrationTally>(
-      p.n_bodies(), [&](IntegrationTally &part, const unsigned b) {
+      p.n_bodies(), [&, g = Vec<2>(g), alpha = alpha, dt = dt, dt_mid = dt_mid,
+                     inv_scale = inv_scale](IntegrationTally &part, const unsigned b) {
         const double m  = p.mass[b];
         Vec<2>       F  = p.force[b] + m * g;
         double       M  = p.torque[b];

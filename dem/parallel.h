@@ -17,8 +17,15 @@
 
 namespace rockfill::dem
 {
-  /// Loops shorter than this run on one thread (a fork costs microseconds).
+  /// Models with fewer members run the force passes (member pairs, bonds:
+  /// thread_loads.h) on one thread (a fork costs microseconds).
   inline constexpr unsigned parallel_threshold = 2048;
+
+  /// Simple loops (bodies, members: parallel_for, deterministic_reduce)
+  /// shorter than this run on one thread. Measured on the 2-core machine
+  /// (cases/bench_bonded.prm, 2173 bodies, 6023 members): splitting the
+  /// light per-body loops made the step slower, not faster.
+  inline constexpr unsigned loop_threshold = 65536;
 
   /// Block size of the deterministic reductions (independent of threads).
   inline constexpr unsigned reduction_block = 512;
@@ -51,7 +58,7 @@ namespace rockfill::dem
   parallel_for(const unsigned n, F &&f)
   {
 #ifdef ROCKFILL_WITH_OPENMP
-    if (n >= parallel_threshold && omp_get_max_threads() > 1)
+    if (n >= loop_threshold && omp_get_max_threads() > 1)
       {
 #  pragma omp parallel for schedule(static)
         for (unsigned i = 0; i < n; ++i)
@@ -84,7 +91,7 @@ namespace rockfill::dem
         f(partial[blk], i);
     };
 #ifdef ROCKFILL_WITH_OPENMP
-    if (n >= parallel_threshold && omp_get_max_threads() > 1)
+    if (n >= loop_threshold && omp_get_max_threads() > 1)
       {
 #  pragma omp parallel for schedule(static)
         for (unsigned blk = 0; blk < n_blocks; ++blk)
