@@ -65,17 +65,14 @@ namespace rockfill::dem
   }
 
   void
-  BondSet<2>::prepare(const unsigned n_members)
+  BondSet<2>::prepare()
   {
     const unsigned n = size();
     coef_.resize(n);
     for (unsigned k = 0; k < n; ++k)
-      {
-    coef_[k] = BondConstants2D::of(kn[k], ks[k], section[k], sigma_c[k], tau_c[k]);
-      }
+      coef_[k] = BondConstants2D::of(kn[k], ks[k], section[k], sigma_c[k], tau_c[k]);
     broke_.assign(n, 0);
-    prepared_         = true;
-    prepared_members_ = n_members;
+    prepared_ = true;
   }
 
   BondTally
@@ -87,8 +84,8 @@ namespace rockfill::dem
   {
     using V = Vec<2>;
     newly_broken.clear();
-    if (!prepared_ || prepared_members_ != p.n_members() || coef_.size() != size())
-      prepare(p.n_members());
+    if (!prepared_ || coef_.size() != size())
+      prepare();
     const unsigned n   = size();
     const V       *mx  = p.mx.data();
     const V       *mv  = p.mv.data();

@@ -142,9 +142,8 @@ namespace rockfill::dem
     unsigned long n_broken_ = 0;
 
     void
-    prepare(unsigned n_members);
+    prepare();
     bool                       prepared_ = false;
-    unsigned                   prepared_members_ = 0;
     std::vector<BondConstants2D> coef_; ///< derived from the arrays
     std::vector<unsigned char> broke_; ///< broke in this update
   };

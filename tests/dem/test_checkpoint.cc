@@ -8,6 +8,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "servo_box.h"
+
 #include <sstream>
 
 using namespace rockfill::dem;
@@ -40,32 +42,7 @@ namespace
                 2650.0,
                 bond,
                 g);
-    const Vec<2> c[4] = {{0.0, 0.0},
-                         {0.05, 0.0},
-                         {0.05, 0.0745},
-                         {0.0, 0.0745}};
-    for (int k = 0; k < 4; ++k)
-      {
-        Wall<2> w;
-        w.name     = "wall" + std::to_string(k);
-        w.a        = c[k];
-        w.b        = c[(k + 1) % 4];
-        w.kn       = 1e8;
-        w.ks       = 1e8;
-        w.friction = 0.3;
-        sim.walls.push_back(w);
-      }
-    Wall<2> &top               = sim.walls[2];
-    top.motion                 = WallMotion::servo;
-    top.target_stress          = 5e4;
-    top.max_speed              = 1.0;
-    top.response_time          = 1e-4;
-    sim.contact.kn             = 1e8;
-    sim.contact.ks             = 1e8;
-    sim.contact.friction       = 0.5;
-    sim.contact.damping_n      = 0.1;
-    sim.settings.gravity       = Vec<2>(0.0, -9.81);
-    sim.settings.local_damping = 0.3;
+    test::add_servo_box(sim, 0.05, 0.0745, 5e4, 1.0);
     sim.initialise();
     return sim;
   }

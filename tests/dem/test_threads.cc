@@ -1,14 +1,16 @@
 // Threads (dem/parallel.h, dem/thread_loads.h): for a fixed thread count a
 // run is bitwise reproducible; runs at 1 and 2 threads agree to round-off;
 // the neighbour lists (built in fixed chunks) do not depend on the threads.
-// The model is large enough (> parallel_threshold members) for every
-// parallel loop to split.
+// The model is large enough (> parallel_threshold members) for the force
+// passes (member pairs, bonds) to split over the threads.
 #include <dem/grain_builder.h>
 #include <dem/packing.h>
 #include <dem/parallel.h>
 #include <dem/simulation.h>
 
 #include <catch2/catch.hpp>
+
+#include "servo_box.h"
 
 #include <algorithm>
 #include <cmath>
@@ -49,29 +51,7 @@ namespace
                 2650.0,
                 bond,
                 g);
-    const Vec<2> c[4] = {{0.0, 0.0}, {0.24, 0.0}, {0.24, 0.196}, {0.0, 0.196}};
-    for (int k = 0; k < 4; ++k)
-      {
-        Wall<2> w;
-        w.name     = "wall" + std::to_string(k);
-        w.a        = c[k];
-        w.b        = c[(k + 1) % 4];
-        w.kn       = 1e8;
-        w.ks       = 1e8;
-        w.friction = 0.3;
-        sim.walls.push_back(w);
-      }
-    Wall<2> &top               = sim.walls[2];
-    top.motion                 = WallMotion::servo;
-    top.target_stress          = 1e5;
-    top.max_speed              = 2.0;
-    top.response_time          = 1e-4;
-    sim.contact.kn             = 1e8;
-    sim.contact.ks             = 1e8;
-    sim.contact.friction       = 0.5;
-    sim.contact.damping_n      = 0.1;
-    sim.settings.gravity       = Vec<2>(0.0, -9.81);
-    sim.settings.local_damping = 0.3;
+    test::add_servo_box(sim, 0.24, 0.196, 1e5, 2.0);
     sim.initialise();
     return sim;
   }
