@@ -128,6 +128,15 @@ namespace rockfill::cases
                       "test's");
     prm.declare_entry("max duration", "0.5", Patterns::Double(1e-6, 1e6),
                       "Longest cycling stage (simulated s); reported when reached");
+    prm.declare_entry("drop grains", "true", Patterns::Bool(),
+                      "When the grains replace the exo-disks they are moved "
+                      "straight down, lowest first, until each touches the "
+                      "floor or a grain already down (no dynamics): the members "
+                      "fill about 76 % of an exo-disk, so no two grains touch "
+                      "and the packing would otherwise collapse about 15 % of "
+                      "its height under the speed-capped servo (measured on the "
+                      "paper-scale specimen: the grain cycling did not reach "
+                      "equilibrium in the maximum duration)");
     prm.declare_entry("platen speed", "0.1", Patterns::Double(1e-9, 100.0),
                       "Speed cap of the servo-controlled platens in preparation "
                       "(m/s); the grains occupy less area than the exo-disks, "
@@ -164,6 +173,7 @@ namespace rockfill::cases
     ratio_tolerance      = prm.get_double("unbalanced ratio tolerance");
     max_duration         = prm.get_double("max duration");
     platen_speed         = prm.get_double("platen speed");
+    drop_grains          = prm.get_bool("drop grains");
     prm.leave_subsection();
     ErrorList e;
     if (d_min > d_max)
@@ -418,10 +428,38 @@ namespace rockfill::cases
     std::uniform_real_distribution<double> turn(0.0, 2.0 * M_PI);
     sp.exo_radii.clear();
     sp.body_grain.clear();
-    for (unsigned b = 0; b < exo.particles.n_bodies(); ++b)
+    const unsigned                   n_exo = exo.particles.n_bodies();
+    std::vector<dem::GrainBlueprint> grain(n_exo);
+    std::vector<double>              angle(n_exo);
+    std::vector<dem::Vec<2>>         centre(n_exo);
+    for (unsigned b = 0; b < n_exo; ++b)
       {
         const double R = exo.particles.radius[exo.particles.member_begin[b]];
-        const auto   g = dem::build_grain(R, gparams.builder, rng());
+        grain[b]       = dem::build_grain(R, gparams.builder, rng());
+        angle[b]       = turn(rng);
+        centre[b]      = exo.particles.x[b];
+      }
+    double dropped_mean = 0.0, dropped_max = 0.0;
+    if (p.drop_grains)
+      {
+        std::vector<std::vector<dem::Vec<2>>> x(n_exo);
+        for (unsigned b = 0; b < n_exo; ++b)
+          for (const auto &c : grain[b].centres)
+            x[b].push_back(centre[b] + dem::Rotation<2>::rotate(angle[b], c));
+        std::vector<std::vector<double>> r(n_exo);
+        for (unsigned b = 0; b < n_exo; ++b)
+          r[b] = grain[b].radii;
+        const auto drop = dem::drop_groups(x, r, exo.walls[bottom_wall].a.y());
+        for (unsigned b = 0; b < n_exo; ++b)
+          {
+            centre[b].y() -= drop[b];
+            dropped_mean += drop[b] / n_exo;
+            dropped_max = std::max(dropped_max, drop[b]);
+          }
+      }
+    for (unsigned b = 0; b < n_exo; ++b)
+      {
+        const double R      = grain[b].exo_radius;
         const double bond_r = gparams.radius_multiplier * gparams.builder.member_ratio * R;
         dem::BondProperties bp;
         const auto          sec = dem::BondSection2D::of_radius(bond_r);
@@ -429,7 +467,7 @@ namespace rockfill::cases
         bp.tensile_strength  = p.prep_bond_strength;
         bp.shear_strength    = p.prep_bond_strength;
         bp.radius_multiplier = gparams.radius_multiplier;
-        dem::add_grain(sim, g, exo.particles.x[b], turn(rng), p.density, bp, b);
+        dem::add_grain(sim, grain[b], centre[b], angle[b], p.density, bp, b);
         sp.exo_radii.push_back(R);
         sp.body_grain.resize(sim.particles.n_bodies(), b);
       }
@@ -439,6 +477,16 @@ namespace rockfill::cases
         w.velocity.setZero();
         w.motion = dem::WallMotion::velocity;
       }
+    if (p.drop_grains)
+      {
+        // the top platen follows the specimen down, a small gap above it
+        double y_max = sim.walls[bottom_wall].a.y();
+        for (unsigned m = 0; m < sim.particles.n_members(); ++m)
+          y_max = std::max(y_max, sim.particles.mx[m].y() + sim.particles.radius[m]);
+        auto &top = sim.walls[top_wall];
+        if (y_max < top.a.y())
+          top.a.y() = top.b.y() = y_max + 0.01 * p.d_min;
+      }
     sim.contact  = exo.contact;
     sim.settings = integration.settings();
     sim.particles.mass_scale = p.prep_density_scaling;
@@ -446,7 +494,12 @@ namespace rockfill::cases
     stages.push_back({"replace exo-disks by grains (" +
                         std::to_string(sim.particles.n_bodies()) + " clumps, " +
                         std::to_string(sim.particles.n_members()) + " members, " +
-                        std::to_string(sim.bonds()->size()) + " bonds)",
+                        std::to_string(sim.bonds()->size()) + " bonds" +
+                        (p.drop_grains ? "; dropped " + std::to_string(1e3 * dropped_mean) +
+                                           " mm on average, " +
+                                           std::to_string(1e3 * dropped_max) + " mm at most"
+                                       : std::string()) +
+                        ")",
                       std::chrono::duration<double>(Clock::now() - t0).count(), 0,
                       true, ""});
     report(stages.back(), progress);

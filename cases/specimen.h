@@ -88,6 +88,7 @@ namespace rockfill::cases
     double      density           = 2052.0;
     double      placement_factor  = 0.7;
     double      expansion_duration = 0.05; ///< simulated s of radius growth
+    bool        drop_grains = true; ///< grains moved down onto each other when they replace the exo-disks
     // preparation properties (Table 3)
     double prep_contact_kn   = 5e10;
     double prep_contact_ks   = 0.0;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <random>
 #include <sstream>
 #include <unordered_map>
@@ -188,6 +189,73 @@ namespace rockfill::dem
       radii.size(), [&]() { return radii[k++]; },
       *std::max_element(radii.begin(), radii.end()), lo, hi, rng, gap,
       max_attempts);
+  }
+
+  std::vector<double>
+  drop_groups(const std::vector<std::vector<Vec<2>>> &centres,
+              const std::vector<std::vector<double>> &radii,
+              const double                            floor)
+  {
+    const std::size_t n = centres.size();
+    if (radii.size() != n)
+      throw PackingError("drop_groups: centres and radii hold different group counts");
+    std::vector<double> lowest(n, std::numeric_limits<double>::infinity());
+    double              r_max = 0.0;
+    for (std::size_t g = 0; g < n; ++g)
+      {
+        if (radii[g].size() != centres[g].size())
+          throw PackingError("drop_groups: a group's centres and radii differ in count");
+        for (std::size_t k = 0; k < centres[g].size(); ++k)
+          {
+            lowest[g] = std::min(lowest[g], centres[g][k].y() - radii[g][k]);
+            r_max     = std::max(r_max, radii[g][k]);
+          }
+      }
+    std::vector<std::size_t> order(n);
+    for (std::size_t g = 0; g < n; ++g)
+      order[g] = g;
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return lowest[a] < lowest[b]; });
+
+    // disks already down, in columns of width 2 r_max: a falling disk can
+    // only meet disks of its own and the two neighbouring columns
+    const double w = r_max > 0.0 ? 2.0 * r_max : 1.0;
+    std::unordered_map<long, std::vector<std::pair<Vec<2>, double>>> column;
+    const auto col = [w](double x) { return static_cast<long>(std::floor(x / w)); };
+
+    std::vector<double> drop(n, 0.0);
+    for (const std::size_t g : order)
+      {
+        double d = std::numeric_limits<double>::infinity();
+        for (std::size_t k = 0; k < centres[g].size(); ++k)
+          {
+            const Vec<2> &xi = centres[g][k];
+            const double  ri = radii[g][k];
+            d                = std::min(d, xi.y() - ri - floor);
+            const long c     = col(xi.x());
+            for (long cc = c - 1; cc <= c + 1; ++cc)
+              {
+                const auto it = column.find(cc);
+                if (it == column.end())
+                  continue;
+                for (const auto &[xj, rj] : it->second)
+                  {
+                    const double dx = xi.x() - xj.x();
+                    const double s  = ri + rj;
+                    if (std::abs(dx) >= s || xi.y() < xj.y())
+                      continue; // never meets it, or it is above: moving away
+                    d = std::min(d, xi.y() - xj.y() - std::sqrt(s * s - dx * dx));
+                  }
+              }
+          }
+        drop[g] = std::max(0.0, d);
+        for (std::size_t k = 0; k < centres[g].size(); ++k)
+          {
+            const Vec<2> x(centres[g][k].x(), centres[g][k].y() - drop[g]);
+            column[col(x.x())].push_back({x, radii[g][k]});
+          }
+      }
+    return drop;
   }
 
   double

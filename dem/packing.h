@@ -69,6 +69,24 @@ namespace rockfill::dem
                    double                     gap          = 0.0,
                    unsigned                   max_attempts = 10000);
 
+  /**
+   * @brief Gravity deposition without dynamics: rigid groups of disks
+   * (group g: disks centres[g][k], radii[g][k]) are moved straight down
+   * (-y), one group at a time in the order of their lowest point, each by
+   * the largest distance that keeps it clear of the floor y = floor and
+   * of every group already moved (a disk i falling onto a disk j with
+   * horizontal offset dx < ri + rj stops when yi - yj = sqrt((ri + rj)^2 -
+   * dx^2), plane geometry). Returns each group's drop (>= 0; 0 for a group
+   * that already touches or overlaps one below it). A group lands on one
+   * contact: it is resting, not stable, so dynamics still settle it; the
+   * drop removes the collapse that would otherwise take the dynamics
+   * thousands of steps per millimetre under a speed-capped platen.
+   */
+  std::vector<double>
+  drop_groups(const std::vector<std::vector<Vec<2>>> &centres,
+              const std::vector<std::vector<double>> &radii,
+              double                                  floor);
+
   /// Largest overlap between two disks of the packing divided by the
   /// smaller radius (0 without overlap); brute force on a cell grid.
   double

@@ -212,8 +212,14 @@ TEST_CASE(
   CHECK(s.get<std::string>("status") == "failed");
   const std::string why = s.get<std::string>("reason");
   INFO(why);
-  // at once: the first exchange (1000 steps into the first stage)
-  CHECK(why.find("unstable exchange: at exchange 1 ") != std::string::npos);
+  // at once: within the first two exchanges (1000 and 2000 steps into the
+  // first stage; which of the two depends on how much load the specimen
+  // already puts on the walls at the end of its preparation)
+  const auto ex = why.find("unstable exchange: at exchange ");
+  REQUIRE(ex != std::string::npos);
+  const int exchange = std::stoi(why.substr(ex + 31));
+  CHECK(exchange >= 1);
+  CHECK(exchange <= 2);
   // the cause, with the step against its bound 0.1 x the smallest radius
   const auto at = why.find("would move by ");
   REQUIRE(at != std::string::npos);
