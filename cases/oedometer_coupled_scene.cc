@@ -5,7 +5,16 @@
 
 #include "input_error.h"
 #include "plot.h"
+#include "run_control.h"
 #include "servo_hold.h"
+
+#include <coupling/checkpoint.h>
+
+#include <boost/archive/binary_iarchive.hpp>
+#include <boost/archive/binary_oarchive.hpp>
+#include <boost/serialization/set.hpp>
+#include <boost/serialization/string.hpp>
+#include <boost/serialization/vector.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -165,6 +174,12 @@ namespace rockfill::cases
   void
   OedometerCoupledScene::setup_cell(RunContext &)
   {
+    build_cell(false);
+  }
+
+  void
+  OedometerCoupledScene::build_cell(const bool restoring)
+  {
     // MPI and PETSc for the FE bodies: this scene only
     static int    argc   = 1;
     static char   name[] = "rockfill";
@@ -172,12 +187,18 @@ namespace rockfill::cases
     static char **argv   = args;
     mpi_ =
       std::make_unique<dealii::Utilities::MPI::MPI_InitFinalize>(argc, argv, 1);
+    // PETSc's initialisation (through deal.II) left SIGINT and SIGTERM
+    // with their default action: the run's stop handler again
+    restore_stop_handlers();
 
-    auto &sim       = specimen_.sim;
-    x_l_            = sim.walls[left_wall].a.x();
-    x_r_            = sim.walls[right_wall].a.x();
-    y_b_            = sim.walls[bottom_wall].a.y();
-    y_t_            = sim.walls[top_wall].a.y();
+    auto &sim = specimen_.sim;
+    if (!restoring)
+      {
+        x_l_ = sim.walls[left_wall].a.x();
+        x_r_ = sim.walls[right_wall].a.x();
+        y_b_ = sim.walls[bottom_wall].a.y();
+        y_t_ = sim.walls[top_wall].a.y();
+      }
     const double W  = x_r_ - x_l_;
     const double ts = ws_.side_thickness, tb = ws_.base_thickness,
                  tp = ws_.platen_thickness;
@@ -243,8 +264,11 @@ namespace rockfill::cases
 
     // the rigid cell walls are disabled by moving them far away (the
     // coupled walls must not be reordered once coupled; indices stay)
-    for (auto &w : sim.walls)
+    if (!restoring)
+      first_fe_wall_ = static_cast<unsigned int>(sim.walls.size());
+    for (unsigned i = 0; i < first_fe_wall_ && !restoring; ++i)
       {
+        auto             &w = sim.walls[i];
         const dem::Vec<2> away(0.0, -1e3 * (W + 1.0));
         w.a += away;
         w.b += away;
@@ -260,10 +284,25 @@ namespace rockfill::cases
     law.friction                      = walls_.friction;
     law.damping_n                     = walls_.normal_damping;
     law.damping_s                     = walls_.shear_damping;
-    platen_                           = &coupler_->add_wall(*bodies_[0], law);
-    base_                             = &coupler_->add_wall(*bodies_[1], law);
-    left_                             = &coupler_->add_wall(*bodies_[2], law);
-    right_                            = &coupler_->add_wall(*bodies_[3], law);
+    // a checkpoint's model has the segments already (with their state):
+    // the walls take them over, in the same order
+    unsigned int next_wall = first_fe_wall_;
+    auto couple = [&](fem::ElasticBody<2> &b) -> coupling::FeWall & {
+      if (!restoring)
+        return coupler_->add_wall(b, law);
+      coupling::FeWall &w = coupler_->reattach_wall(b, law, next_wall);
+      next_wall += w.n_segments();
+      return w;
+    };
+    platen_ = &couple(*bodies_[0]);
+    base_   = &couple(*bodies_[1]);
+    left_   = &couple(*bodies_[2]);
+    right_  = &couple(*bodies_[3]);
+    if (restoring && next_wall != sim.walls.size())
+      throw std::runtime_error(
+        "the checkpoint's model has " + std::to_string(sim.walls.size()) +
+        " walls, the FE cell " + std::to_string(next_wall) +
+        " (scene or program changed?)");
     platen_->servo().enabled          = true;
     platen_->servo().gain_factor      = both_platens_ ? 0.5 * gain_ : gain_;
     platen_->servo().max_speed        = max_speed_;
@@ -272,8 +311,10 @@ namespace rockfill::cases
     if (both_platens_)
       base_->follow(platen_, -1.0);
     // the new walls' stiffness enters the critical time step; the
-    // neighbour list is rebuilt for the new walls at the next step
-    sim.properties_changed();
+    // neighbour list is rebuilt for the new walls at the next step (a
+    // checkpoint's model has done both)
+    if (!restoring)
+      sim.properties_changed();
 
     // containment and finiteness, checked every 100 steps
     sim.end_of_step_hooks.push_back([this](dem::Simulation<2> &) {
@@ -451,8 +492,13 @@ namespace rockfill::cases
         held ? ", held" : "");
       return std::string(buf);
     };
-    platen_->servo().target_stress_Pa = target;
-    platen_->servo().enabled          = true;
+    if (resume_in_stage_)
+      resume_in_stage_ = false; // the servo as the checkpoint left it
+    else
+      {
+        platen_->servo().target_stress_Pa = target;
+        platen_->servo().enabled          = true;
+      }
     try
       {
         return servo_and_hold(sim,
@@ -485,6 +531,56 @@ namespace rockfill::cases
           "modulus', 'fe walls/side wall thickness') or 'fe walls/side wall "
           "supports = back face'");
       }
+  }
+
+  void
+  OedometerCoupledScene::save_extra(std::ostream &out) const
+  {
+    boost::archive::binary_oarchive ar(out);
+    // a checkpoint of the preparation (grain cycling): no cell yet
+    bool has_cell = coupler_ != nullptr;
+    ar  &has_cell;
+    if (!has_cell)
+      return;
+    ar &x_l_ &x_r_ &y_b_ &y_t_ &first_fe_wall_ &steps_since_check_;
+    ar &vtu_written_;
+    for (const CsvTable *t : {&side_profiles_, &platen_profiles_})
+      ar &t->rows();
+    std::ostringstream c;
+    coupling::save_checkpoint(c, *coupler_);
+    const std::string coupling_state = c.str();
+    ar                              &coupling_state;
+  }
+
+  void
+  OedometerCoupledScene::load_extra(std::istream &in)
+  {
+    boost::archive::binary_iarchive ar(in);
+    bool                            has_cell = false;
+    ar                                      &has_cell;
+    if (!has_cell)
+      return; // the preparation's checkpoint: setup_cell() comes later
+    ar &x_l_ &x_r_ &y_b_ &y_t_ &first_fe_wall_;
+    unsigned long steps_since_check = 0;
+    ar           &steps_since_check;
+    std::set<std::string> vtu_written;
+    ar                   &vtu_written;
+    build_cell(true);
+    steps_since_check_ = steps_since_check;
+    vtu_written_       = std::move(vtu_written);
+    for (CsvTable *t : {&side_profiles_, &platen_profiles_})
+      {
+        std::vector<std::vector<double>> rows;
+        ar                              &rows;
+        for (auto &r : rows)
+          t->add_row(std::move(r));
+      }
+    std::string coupling_state;
+    ar         &coupling_state;
+    std::istringstream c(coupling_state);
+    coupling::load_checkpoint(c, *coupler_);
+    // in the loading phase a checkpoint is in a stage (run_stage())
+    resume_in_stage_ = run_phase_ == 1;
   }
 
   std::vector<std::string>

@@ -57,12 +57,13 @@ namespace rockfill::cases
   {
   public:
     ~OedometerCoupledScene() override;
-    /// no run checkpoints yet: the FE bodies and the coupler's state
-    /// (relaxation, sub-cycling) are not in them
+    /// run checkpoints as the rigid scene (preparation, loading stages,
+    /// outputs); save_extra() adds the cell: the coupler's state, every
+    /// FE wall's and FE body's (coupling/checkpoint.h) and the profiles
     bool
     supports_checkpoints() const override
     {
-      return false;
+      return true;
     }
 
     void
@@ -90,8 +91,24 @@ namespace rockfill::cases
     on_stage_end(RunContext &ctx, unsigned stage, double target) override;
     void
     finish(RunContext &ctx, bool plots, unsigned peak_stage) override;
+    /// the cell in run checkpoints: whether it exists yet, its geometry,
+    /// the profile tables and snapshot names so far, the containment
+    /// counter and the coupling state (coupling::save_checkpoint())
+    void
+    save_extra(std::ostream &out) const override;
+    /// rebuilds the cell of a checkpoint (bodies set up, coupled to the
+    /// restored segments) and restores its state
+    void
+    load_extra(std::istream &in) override;
 
   private:
+    /// MPI/PETSc, the four FE bodies, the coupler and its walls, the
+    /// servo, the containment hook, the cell's summary and the profile
+    /// tables; @p restoring: the DEM model is a checkpoint's, whose walls
+    /// already hold the segments (and the rigid walls are away)
+    void
+    build_cell(bool restoring);
+
     /// The FE walls' parameters as read (geometry comes from the specimen).
     struct WallSettings
     {
@@ -132,5 +149,10 @@ namespace rockfill::cases
     std::set<std::string> vtu_written_;
     Json                  cell_json_;
     unsigned long         steps_since_check_ = 0;
+    /// index of the first FE segment in sim.walls (the rigid walls before)
+    unsigned int first_fe_wall_ = 0;
+    /// a resumed run re-enters a loading stage: its servo state is the
+    /// checkpoint's (held or not), not a fresh stage's
+    bool resume_in_stage_ = false;
   };
 } // namespace rockfill::cases

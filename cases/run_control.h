@@ -38,6 +38,18 @@ namespace rockfill::cases
     std::signal(SIGTERM, detail::stop_handler);
   }
 
+  /// Installs the handler again, keeping a stop already asked for: after
+  /// a library call that reset it (deal.II's MPI_InitFinalize calls
+  /// PETSc's PetscPopSignalHandler, which gives SIGINT and SIGTERM their
+  /// default action back: the run would die without its summary or
+  /// checkpoint).
+  inline void
+  restore_stop_handlers()
+  {
+    std::signal(SIGINT, detail::stop_handler);
+    std::signal(SIGTERM, detail::stop_handler);
+  }
+
   /// The name of a stop signal ("SIGINT", "SIGTERM").
   inline std::string
   signal_name(const int sig)

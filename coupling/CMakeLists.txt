@@ -3,6 +3,7 @@
 # "Coupling layer"). Users include <coupling/coupler.h>.
 add_library(rockfill_coupling STATIC
   aitken_relaxation.cc
+  checkpoint.cc
   coupler.cc
   coupling_parameters.cc
   fe_wall.cc

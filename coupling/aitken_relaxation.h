@@ -50,6 +50,11 @@ namespace rockfill::coupling
     void
     reset();
 
+    /// Boost.Serialization of the complete state (coupling/checkpoint.h).
+    template <class Archive>
+    void
+    serialize(Archive &ar, unsigned int version);
+
   private:
     double              initial, min, max;
     double              omega;

@@ -103,6 +103,22 @@ namespace rockfill::coupling
     return *walls.back();
   }
 
+  FeWall &
+  Coupler::reattach_wall(fem::ElasticBody<2>      &body,
+                         const dem::LinearContact &law,
+                         const unsigned int        first_wall)
+  {
+    for (const auto &w : walls)
+      if (&w->body() == &body)
+        throw CouplingError("coupling: FE body '" + w->name() +
+                            "' is coupled twice");
+    walls.push_back(std::make_unique<FeWall>(body, law));
+    walls.back()->reattach(sim, first_wall);
+    oscillation.emplace_back(parameters_.oscillation_window);
+    aitken.reset();
+    return *walls.back();
+  }
+
   std::string
   Coupler::description() const
   {

@@ -195,6 +195,25 @@ namespace rockfill::coupling
       return last_balance;
     }
 
+    /**
+     * @brief Couple @p body to a restored simulation whose walls already
+     * hold its segments, from wall @p first_wall on (a run checkpoint:
+     * the walls keep the checkpoint's state). As add_wall() otherwise;
+     * the state of the coupler and its walls comes from
+     * load_checkpoint() afterwards (coupling/checkpoint.h).
+     */
+    FeWall &
+    reattach_wall(fem::ElasticBody<2>      &body,
+                  const dem::LinearContact &law,
+                  unsigned int              first_wall);
+
+    /// Boost.Serialization of the complete state (coupling/checkpoint.h):
+    /// the interval counters, statistics, Aitken history, oscillation
+    /// detectors, last support balance and every wall (with its body).
+    template <class Archive>
+    void
+    serialize(Archive &ar, unsigned int version);
+
     /// @brief Hooks called after every exchange.
     std::vector<ExchangeHook> exchange_hooks;
 

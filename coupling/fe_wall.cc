@@ -190,6 +190,18 @@ namespace rockfill::coupling
   }
 
   void
+  FeWall::reattach(const dem::Simulation<2> &sim, const unsigned int first_wall)
+  {
+    if (attached)
+      throw CouplingError("coupling: FE body '" + name_ +
+                          "' is attached twice");
+    for (unsigned int k = 0; k < segments.size(); ++k)
+      segments[k].wall = first_wall + k;
+    check_walls(sim);
+    attached = true;
+  }
+
+  void
   FeWall::check_walls(const dem::Simulation<2> &sim) const
   {
     for (unsigned int k = 0; k < segments.size(); ++k)

@@ -400,6 +400,28 @@ namespace rockfill::coupling
       return n_exchanges_;
     }
 
+    /**
+     * @brief Boost.Serialization of the complete state (coupling/
+     * checkpoint.h): rigid translation and velocity, servo, elastic and FE
+     * displacements and their velocities, the accumulators of the current
+     * interval, the last step's force and stiffness, the last interval's
+     * segment loads and the FE body's state (fem::ElasticBody::State). Not
+     * the geometry, the contact law and the leader (the construction's).
+     */
+    template <class Archive>
+    void
+    serialize(Archive &ar, unsigned int version);
+
+    /**
+     * @brief For a restored simulation whose walls already hold this
+     * body's segments (a run checkpoint): take them over instead of
+     * appending new ones (attach()'s bookkeeping, the walls untouched).
+     * @p first_wall is the index of the first segment; the segment names
+     * are checked.
+     */
+    void
+    reattach(const dem::Simulation<2> &sim, unsigned int first_wall);
+
   private:
     /// One DEM segment: its wall, end nodes, face segment and the face
     /// coordinates xi of its ends.

@@ -76,6 +76,11 @@ namespace rockfill::coupling
     void
     reset();
 
+    /// Boost.Serialization of the complete state (coupling/checkpoint.h).
+    template <class Archive>
+    void
+    serialize(Archive &ar, unsigned int version);
+
   private:
     unsigned int        window;
     double              growth;

@@ -847,6 +847,75 @@ namespace rockfill::fem
     return s;
   }
 
+  namespace
+  {
+    /// The locally owned entries of a PETSc vector, raw, in index order.
+    std::vector<double>
+    owned_values(const LA::MPI::Vector &v)
+    {
+      const auto          range = v.local_range();
+      std::vector<double> out;
+      out.reserve(range.second - range.first);
+      for (auto i = range.first; i < range.second; ++i)
+        out.push_back(v(i));
+      return out;
+    }
+
+    /// Writes the locally owned entries of a (non-ghosted) PETSc vector.
+    void
+    set_owned_values(LA::MPI::Vector           &v,
+                     const std::vector<double> &values,
+                     const std::string         &what)
+    {
+      const auto        range = v.local_range();
+      const std::size_t n     = range.second - range.first;
+      AssertThrow(n == values.size(),
+                  dealii::ExcMessage("ElasticBody::set_state: " + what +
+                                     " has " + std::to_string(values.size()) +
+                                     " values, the body " + std::to_string(n) +
+                                     " (another mesh or number of ranks)"));
+      for (std::size_t k = 0; k < n; ++k)
+        v[range.first + k] = values[k];
+      v.compress(dealii::VectorOperation::insert);
+    }
+  } // namespace
+
+  template <int dim>
+  typename ElasticBody<dim>::State
+  ElasticBody<dim>::state() const
+  {
+    AssertThrow(solver != nullptr,
+                dealii::ExcMessage("ElasticBody: state before setup"));
+    compress_loads();
+    State s;
+    s.solution           = owned_values(owned_solution);
+    s.nodal_loads        = owned_values(nodal_loads);
+    s.system_rhs         = owned_values(system_rhs);
+    s.pvd_records        = pvd_records;
+    s.last_n_iterations  = stats.last_n_iterations;
+    s.last_solve_time_s  = stats.last_solve_time_s;
+    s.total_solve_time_s = stats.total_solve_time_s;
+    return s;
+  }
+
+  template <int dim>
+  void
+  ElasticBody<dim>::set_state(const State &s)
+  {
+    AssertThrow(solver != nullptr,
+                dealii::ExcMessage("ElasticBody: set_state before setup"));
+    compress_loads();
+    set_owned_values(owned_solution, s.solution, "the solution");
+    set_owned_values(nodal_loads, s.nodal_loads, "the nodal loads");
+    set_owned_values(system_rhs, s.system_rhs, "the right-hand side");
+    solution                 = owned_solution; // and its ghosts
+    loads_need_compress      = false;
+    pvd_records              = s.pvd_records;
+    stats.last_n_iterations  = s.last_n_iterations;
+    stats.last_solve_time_s  = s.last_solve_time_s;
+    stats.total_solve_time_s = s.total_solve_time_s;
+  }
+
   template <int dim>
   const ElasticBodyParameters<dim> &
   ElasticBody<dim>::parameters() const

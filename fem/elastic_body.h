@@ -230,6 +230,36 @@ namespace rockfill::fem
     Statistics
     statistics() const;
 
+    /**
+     * @brief What solve() and the loads leave behind, as raw values (the
+     * locally owned entries of this rank, in the order of the owned index
+     * range), so that a run checkpoint restores them bit for bit instead of
+     * solving again: the solution u, the nodal loads f (all, and with the
+     * constraints applied), the .pvd records of write_vtu() and the solve
+     * counts and times (the solver's own counts, n_factorisations and
+     * n_solves, are this process's). K and its factorisation are not in it:
+     * setup() rebuilds them from the parameters.
+     */
+    struct State
+    {
+      std::vector<double>                         solution;
+      std::vector<double>                         nodal_loads;
+      std::vector<double>                         system_rhs;
+      std::vector<std::pair<double, std::string>> pvd_records;
+      unsigned int                                last_n_iterations  = 0;
+      double                                      last_solve_time_s  = 0;
+      double                                      total_solve_time_s = 0;
+    };
+
+    /// @brief The state now (collective; after setup()).
+    State
+    state() const;
+
+    /// @brief Restores a state() of a body with the same parameters (and
+    /// the same number of ranks); throws if the sizes differ. Collective.
+    void
+    set_state(const State &state);
+
     /// @brief The parameters of this body.
     const ElasticBodyParameters<dim> &
     parameters() const;
