@@ -542,6 +542,14 @@ namespace rockfill::cases
     ar  &has_cell;
     if (!has_cell)
       return;
+    // the FE state is each rank's share; only rank 0 writes checkpoints
+    const unsigned n_ranks =
+      dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
+    if (n_ranks > 1)
+      throw std::runtime_error(
+        "run checkpoints of scene type 'oedometer coupled' need one MPI "
+        "rank (this run has " +
+        std::to_string(n_ranks) + "); run it without mpirun to checkpoint it");
     ar &x_l_ &x_r_ &y_b_ &y_t_ &first_fe_wall_ &steps_since_check_;
     ar &vtu_written_;
     for (const CsvTable *t : {&side_profiles_, &platen_profiles_})
