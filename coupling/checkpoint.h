@@ -60,15 +60,15 @@ namespace rockfill::coupling
   void
   serialize(Archive &ar, FeWall::Servo &s, const unsigned int)
   {
-    ar &s.enabled &s.target_stress_Pa &s.gain_factor &s.max_speed
-      &s.response_time;
+    ar &s.enabled &s.target_stress_Pa &s.gain_factor &s.max_speed &s
+      .response_time;
   }
 
   template <class Archive>
   void
   serialize(Archive &ar, FeWall::SegmentLoad &l, const unsigned int)
   {
-    ar &l.wall &l.midpoint[0] &l.midpoint[1] &l.length_m &l.force;
+    ar &l.wall &l.midpoint[0] & l.midpoint[1] & l.length_m &l.force;
     ar &l.normal_stress_Pa &l.shear_stress_Pa &l.mean_n_contacts;
   }
 
@@ -77,8 +77,8 @@ namespace rockfill::coupling
   serialize(Archive &ar, Coupler::Statistics &s, const unsigned int)
   {
     ar &s.exchange_interval &s.relaxation &s.n_exchanges &s.n_steps;
-    ar &s.last_relaxation_factor &s.min_relaxation_factor
-      &s.max_relaxation_factor;
+    ar &s.last_relaxation_factor &s.min_relaxation_factor &s
+      .max_relaxation_factor;
     ar &s.last_force_mismatch &s.max_force_mismatch &s.last_residual_m;
     ar &s.last_relative_residual &s.last_step_m &s.max_step_m;
     ar &s.last_wall_contacts &s.last_vertex_contacts;
@@ -112,12 +112,12 @@ namespace rockfill::coupling
   void
   FeWall::serialize(Archive &ar, const unsigned int)
   {
-    constexpr bool loading = Archive::is_loading::value;
+    constexpr bool    loading = Archive::is_loading::value;
     const std::size_t n_dof = u_applied.size(), n_seg = segments.size();
     ar &rigid_d &rigid_v &servo_ &follow_factor_;
-    ar &u_applied &u_fe &u_velocity;
+    ar &u_applied &u_fe          &u_velocity;
     ar &load_sum &segment_sum &contacts_sum &dem_sum &abs_sum &vertex_sum
-      &n_steps;
+                               &n_steps;
     ar &step_compressive_force &step_stiffness;
     ar &last_segment_loads &last_mean_contacts &last_mean_vertex_contacts
       &n_exchanges_;
@@ -144,8 +144,8 @@ namespace rockfill::coupling
   {
     constexpr bool loading = Archive::is_loading::value;
     ar &steps_in_interval &interval_time &stats &last_balance &aitken;
-    std::size_t n = walls.size();
-    ar         &n;
+    std::size_t                                                n = walls.size();
+    ar                                                        &n;
     if (loading && n != walls.size())
       throw CouplingError("coupling: the checkpoint has " + std::to_string(n) +
                           " coupled FE bodies, the coupler " +

@@ -25,18 +25,19 @@ namespace
   /// an exchange every 50 steps.
   struct Box
   {
-    fem::ElasticBody<2> base{block("base", 0, -0.02, 0.1, 0, 10, 2, 2, y_max,
-                                   y_min, 1e8),
-                             MPI_COMM_WORLD};
-    fem::ElasticBody<2> platen{block("platen", 0, 0.1, 0.1, 0.12, 10, 2, 2,
-                                     y_min, y_max, 1e8),
-                               MPI_COMM_WORLD};
-    dem::Simulation<2>  sim;
-    CouplingParameters  cp;
+    fem::ElasticBody<2> base{
+      block("base", 0, -0.02, 0.1, 0, 10, 2, 2, y_max, y_min, 1e8),
+      MPI_COMM_WORLD};
+    fem::ElasticBody<2> platen{
+      block("platen", 0, 0.1, 0.1, 0.12, 10, 2, 2, y_min, y_max, 1e8),
+      MPI_COMM_WORLD};
+    dem::Simulation<2>       sim;
+    CouplingParameters       cp;
     std::unique_ptr<Coupler> coupler;
 
-    /// a new box (`restore` empty) or one restored from the checkpoints
-    Box(const std::string &dem_state = "", const std::string &coupling_state = "")
+    /// a new box (no states) or one restored from the two checkpoints
+    Box(const std::string &dem_state      = "",
+        const std::string &coupling_state = "")
     {
       base.setup();
       platen.setup();
@@ -52,10 +53,10 @@ namespace
           sim.contact                = law(1e7, 1e7, 0.5);
           sim.settings.gravity       = Vec2(0.0, -9.81);
           sim.settings.local_damping = 0.7;
-          sim.walls.push_back(rigid_wall("left", Vec2(0, 0.2), Vec2(0, -0.1),
-                                         law(1e7, 1e7, 0.3)));
-          sim.walls.push_back(rigid_wall("right", Vec2(0.1, -0.1),
-                                         Vec2(0.1, 0.2), law(1e7, 1e7, 0.3)));
+          sim.walls.push_back(rigid_wall(
+            "left", Vec2(0, 0.2), Vec2(0, -0.1), law(1e7, 1e7, 0.3)));
+          sim.walls.push_back(rigid_wall(
+            "right", Vec2(0.1, -0.1), Vec2(0.1, 0.2), law(1e7, 1e7, 0.3)));
         }
       else
         {
@@ -66,8 +67,8 @@ namespace
       if (dem_state.empty())
         {
           coupler->add_wall(base, law(1e7, 1e7, 0.3));
-          FeWall &top                  = coupler->add_wall(platen, law(1e7, 1e7, 0.3));
-          top.servo().enabled          = true;
+          FeWall &top         = coupler->add_wall(platen, law(1e7, 1e7, 0.3));
+          top.servo().enabled = true;
           top.servo().target_stress_Pa = 2e4;
           top.servo().max_speed        = 0.2;
           sim.initialise();
@@ -75,7 +76,9 @@ namespace
       else
         {
           const FeWall &b = coupler->reattach_wall(base, law(1e7, 1e7, 0.3), 2);
-          coupler->reattach_wall(platen, law(1e7, 1e7, 0.3), 2 + b.n_segments());
+          coupler->reattach_wall(platen,
+                                 law(1e7, 1e7, 0.3),
+                                 2 + b.n_segments());
           std::istringstream in(coupling_state);
           load_checkpoint(in, *coupler);
         }
@@ -129,7 +132,7 @@ TEST_CASE("coupling checkpoint: a coupled box saved 25 steps into an "
   CHECK(a.coupler->wall(1).rigid_displacement().norm() > 0);
 
   // a state of another set of bodies is refused
-  Box other;
+  Box                other;
   std::istringstream in("rockfill-coupling-checkpoint 1\ngarbage");
   CHECK_THROWS(load_checkpoint(in, *other.coupler));
 }
