@@ -373,7 +373,10 @@ namespace rockfill::cases
               with += (with.empty() ? "" : ", ") + t;
           throw InputError("--checkpoint-every: scene type '" + s.type +
                            "' has no checkpoints (scene types with them: " + with +
-                           "); run it without --checkpoint-every");
+                           "); run it without --checkpoint-every (the scenes without "
+                           "checkpoints are the short ones: one crushing test or a "
+                           "120-test campaign takes seconds, a box scene minutes, so "
+                           "an interrupted run is simply run again)");
         }
     }
 
