@@ -7,6 +7,7 @@
 #include <string>
 #include <utility>
 #include <variant>
+#include <deque>
 #include <vector>
 
 namespace rockfill::cases
@@ -14,8 +15,12 @@ namespace rockfill::cases
   class Json
   {
   public:
-    using Object = std::vector<std::pair<std::string, Json>>;
-    using Array  = std::vector<Json>;
+    // deques: adding a key or an element never moves the others, so a
+    // reference taken with operator[] stays valid while its parent grows
+    // (with vectors a scene's `Json &x = summary["x"]` dangled as soon as
+    // another key was added: AddressSanitizer, heap-use-after-free)
+    using Object = std::deque<std::pair<std::string, Json>>;
+    using Array  = std::deque<Json>;
 
     Json() = default; ///< null
     Json(double v)
