@@ -22,6 +22,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <map>
+#include <functional>
 #include <sstream>
 #include <thread>
 
@@ -82,10 +83,14 @@ namespace
     return files;
   }
 
-  /// Every result file of `dir` is the reference's, byte for byte.
+  /// Every result file of `dir` is the reference's, byte for byte after
+  /// `normalise` (by default none).
   void
-  check_same_results(const std::map<std::string, std::string> &ref,
-                     const std::string                        &dir)
+  check_same_results(
+    const std::map<std::string, std::string>             &ref,
+    const std::string                                    &dir,
+    const std::function<std::string(const std::string &)> &normalise =
+      [](const std::string &t) { return t; })
   {
     const auto got = result_files(dir);
     CHECK(got.size() == ref.size());
@@ -93,7 +98,7 @@ namespace
       {
         INFO(name);
         REQUIRE(got.count(name) == 1);
-        CHECK(got.at(name) == text); // bit for bit (10 digits in CSV)
+        CHECK(normalise(got.at(name)) == normalise(text)); // bit for bit (10 digits in CSV)
       }
   }
 
@@ -361,14 +366,7 @@ TEST_CASE("resume: the coupled oedometer stopped by SIGTERM in the "
       CHECK(d.get<int>("resumed") == 1);
       CHECK(!fs::exists(dir / (out + "/checkpoint.ckpt")));
       // every CSV, PVD and VTU file (FE VTUs without their date line)
-      const auto got = result_files(dir / out);
-      CHECK(got.size() == ref.size());
-      for (const auto &[name, text] : ref)
-        {
-          INFO(name);
-          REQUIRE(got.count(name) == 1);
-          CHECK(without_dates(got.at(name)) == without_dates(text));
-        }
+      check_same_results(ref, dir / out, without_dates);
       // the key results, counts and coupling figures of summary.json
       for (const char *key :
            {"results.axial_strain_at_peak", "results.peak_stress_Pa",
