@@ -134,9 +134,13 @@ namespace rockfill::dem
                   NeighborList<2>       &nl,
                   std::vector<Wall<2>>  &walls,
                   const double           dt,
+                  ThreadLoads<2>        &loads,
                   ContactTally          &tally)
     {
       using V = Vec<2>;
+      // one thread: the loads of range 0 (thread_loads.h)
+      V      *mf = loads.force(0);
+      double *mt = loads.torque(0);
       for (std::size_t w = 0; w < walls.size(); ++w)
         {
           Wall<2> &wall = walls[w];
@@ -179,8 +183,8 @@ namespace rockfill::dem
                                   wall.friction, cn0 * mc, cs0 * mc,
                                   wp.shear[k]);
               const V F = f.fn * nrm + f.fs * tan;
-              p.mforce[m] += F;
-              p.mtorque[m] -= a * f.fs;
+              mf[m] += F;
+              mt[m] -= a * f.fs;
               fw -= F;
               kw += wall.kn;
               ++nw;
@@ -220,7 +224,7 @@ namespace rockfill::dem
           member_pairs_2d<true, true>(p, nl, law, dt, loads, tally);
         else
           member_pairs_2d<false, true>(p, nl, law, dt, loads, tally);
-        wall_pairs_2d<true>(p, nl, walls, dt, tally);
+        wall_pairs_2d<true>(p, nl, walls, dt, loads, tally);
       }
     else
       {
@@ -228,7 +232,7 @@ namespace rockfill::dem
           member_pairs_2d<true, false>(p, nl, law, dt, loads, tally);
         else
           member_pairs_2d<false, false>(p, nl, law, dt, loads, tally);
-        wall_pairs_2d<false>(p, nl, walls, dt, tally);
+        wall_pairs_2d<false>(p, nl, walls, dt, loads, tally);
       }
     return tally;
   }

@@ -41,9 +41,9 @@ namespace rockfill::dem
    * (mforce, mtorque) and on the walls (force, stiffness, n_contacts), and
    * advances the shear histories by dt.
    *
-   * The member loads must have been cleared and `loads` begun for this
-   * step (member pairs run on loads.threads() threads, the walls on one;
-   * loads.reduce() completes the member loads). With `diagnostics` the
+   * `loads` must have been begun for this step; the member-pair pass
+   * zeroes its arrays (member pairs run on loads.threads() threads, the
+   * walls on one; loads.reduce() completes the member loads). With `diagnostics` the
    * tally also sums |F| and the stored elastic energy (a few percent
    * slower).
    */

@@ -46,4 +46,19 @@ namespace rockfill::dem
                    double          dt_prev,
                    double          dt,
                    bool            diagnostics);
+
+  /**
+   * The same step for the bodies [b0, b1) only, without tallies (one
+   * thread's share of a step that needs no diagnostics); the arithmetic of
+   * every body is that of integrate_bodies, so the results are identical.
+   */
+  template <int dim>
+  void
+  integrate_bodies(Particles<dim> &p,
+                   const Vec<dim> &gravity,
+                   double          local_damping,
+                   double          dt_prev,
+                   double          dt,
+                   unsigned        b0,
+                   unsigned        b1);
 } // namespace rockfill::dem

@@ -97,6 +97,10 @@ namespace rockfill::dem
     void
     update_members();
 
+    /// The same for the bodies [b0, b1) only (one thread's share).
+    void
+    update_members(unsigned b0, unsigned b1);
+
     /// Zeroes the member loads (start of a force evaluation).
     void
     clear_member_loads();
@@ -104,6 +108,10 @@ namespace rockfill::dem
     /// Body force and torque (about the body centroid) from member loads.
     void
     reduce_member_loads();
+
+    /// The same for the bodies [b0, b1) only (one thread's share).
+    void
+    reduce_member_loads(unsigned b0, unsigned b1);
 
     /// Largest member radius (m), 0 without members.
     double

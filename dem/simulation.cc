@@ -277,13 +277,14 @@ namespace rockfill::dem
     profile_.seconds[StepProfile::neighbor_search] += seconds_since(t0);
 
     t0 = Clock::now();
-    particles.clear_member_loads();
     for (auto &w : walls)
       w.clear_loads();
-    // the force passes run on all threads for a large model (thread_loads.h)
-    thread_loads_.begin(particles, particles.n_members() >= parallel_threshold ?
-                                     static_cast<unsigned>(n_threads()) :
-                                     1u);
+    // the force passes run on all threads for a large model (thread_loads.h);
+    // they zero the member loads (one thread) or their private arrays
+    const unsigned T = particles.n_members() >= parallel_threshold ?
+                         static_cast<unsigned>(n_threads()) :
+                         1u;
+    thread_loads_.begin(particles, T);
     last_tally_ = compute_contact_forces(particles, neighbors_, walls, contact, dt_,
                                          diag, thread_loads_);
     profile_.seconds[StepProfile::contact_forces] += seconds_since(t0);
@@ -296,22 +297,46 @@ namespace rockfill::dem
         profile_.seconds[StepProfile::bond_forces] += seconds_since(t0);
       }
 
-    t0 = Clock::now();
-    thread_loads_.reduce(); // the member loads complete
-    profile_.seconds[StepProfile::contact_forces] += seconds_since(t0);
+    IntegrationTally it;
+    if (T > 1 && !diag && post_force_hooks.empty())
+      {
+        // one parallel pass over the bodies, split by member count: each
+        // thread sums the loads of the members of its bodies, reduces them
+        // to the bodies, integrates those and updates their members, so
+        // that these data stay in one core's cache. The arithmetic of every
+        // member and body is that of the serial path below.
+        t0                      = Clock::now();
+        const unsigned *mb      = particles.member_begin.data();
+        const Vec<dim>  gravity = settings.gravity;
+        const double    alpha = settings.local_damping, dt_prev = dt_prev_, dt = dt_;
+        for_each_range(T, particles.n_bodies(), mb,
+                       [&](unsigned, const unsigned b0, const unsigned b1) {
+                         thread_loads_.reduce_members(mb[b0], mb[b1]);
+                         particles.reduce_member_loads(b0, b1);
+                         integrate_bodies(particles, gravity, alpha, dt_prev, dt, b0, b1);
+                         particles.update_members(b0, b1);
+                       });
+        thread_loads_.finish();
+        profile_.seconds[StepProfile::integration] += seconds_since(t0);
+      }
+    else
+      {
+        t0 = Clock::now();
+        thread_loads_.reduce(); // the member loads complete
+        profile_.seconds[StepProfile::contact_forces] += seconds_since(t0);
 
-    t0 = Clock::now();
-    for (auto &h : post_force_hooks)
-      h(*this);
-    profile_.seconds[StepProfile::walls_and_hooks] += seconds_since(t0);
+        t0 = Clock::now();
+        for (auto &h : post_force_hooks)
+          h(*this);
+        profile_.seconds[StepProfile::walls_and_hooks] += seconds_since(t0);
 
-    t0 = Clock::now();
-    particles.reduce_member_loads();
-    const IntegrationTally it =
-      integrate_bodies(particles, settings.gravity, settings.local_damping,
-                       dt_prev_, dt_, diag);
-    particles.update_members();
-    profile_.seconds[StepProfile::integration] += seconds_since(t0);
+        t0 = Clock::now();
+        particles.reduce_member_loads();
+        it = integrate_bodies(particles, settings.gravity, settings.local_damping,
+                              dt_prev_, dt_, diag);
+        particles.update_members();
+        profile_.seconds[StepProfile::integration] += seconds_since(t0);
+      }
 
     t0 = Clock::now();
     for (auto &w : walls)

@@ -1,6 +1,7 @@
-// Race-free accumulation of member loads by several threads: thread 0
-// adds into the members' own arrays, thread t > 0 into a private copy;
-// the copies are then added to the members in thread order.
+// Race-free accumulation of member loads by several threads: with one
+// thread the loads go straight into the members' arrays; with T > 1 thread
+// t adds into a private array, and the T arrays are then summed into the
+// members' arrays in thread order.
 #pragma once
 
 #include "parallel.h"
@@ -15,13 +16,17 @@ namespace rockfill::dem
    * @brief The member-load accumulators of the force passes of one step.
    *
    * A pass over pairs or bonds split into T contiguous ranges (range t on
-   * thread t) adds the loads of range t into force(t)/torque(t): for t = 0
-   * the members' own mforce/mtorque, for t > 0 a private array. reduce()
-   * adds the private arrays to the members, member by member, in the order
-   * t = 1, 2, ... For a fixed T the floating-point operations and their
-   * order are fixed, so results are bitwise reproducible; with T = 1 the
-   * order is that of a serial loop. Different T sum the same terms in a
-   * different order: results agree to round-off.
+   * thread t) adds the loads of range t into force(t)/torque(t): with
+   * T = 1 the members' own mforce/mtorque, with T > 1 a private array of
+   * range t. Passes on one thread (the walls) add into force(0).
+   * reduce_members() sets the members' loads to the sum of the private
+   * arrays, member by member, in the order t = 0, 1, ...; each thread can
+   * do this for the members it integrates next, so that the sums and the
+   * integration run on the same core. For a fixed T the floating-point
+   * operations and their order are fixed, so results are bitwise
+   * reproducible; with T = 1 the order is that of a serial loop.
+   * Different T sum the same terms in a different order: results agree to
+   * round-off.
    */
   template <int dim>
   class ThreadLoads
@@ -37,29 +42,35 @@ namespace rockfill::dem
     {
       const unsigned n = p.n_members();
       threads_         = std::max(1u, T);
-      if (force_.size() < threads_ - 1)
+      if (threads_ > 1 && force_.size() < threads_)
         {
-          force_.resize(threads_ - 1);
-          torque_.resize(threads_ - 1);
+          force_.resize(threads_);
+          torque_.resize(threads_);
         }
-      for (unsigned t = 0; t + 1 < threads_; ++t)
-        {
-          force_[t].resize(n);
-          torque_[t].resize(n);
-        }
+      if (threads_ > 1)
+        for (unsigned t = 0; t < threads_; ++t)
+          {
+            force_[t].resize(n);
+            torque_[t].resize(n);
+          }
       base_force_  = p.mforce.data();
       base_torque_ = p.mtorque.data();
       n_           = n;
     }
 
-    /// Zeroes the private array of range t (t > 0; on its own thread).
+    /// Zeroes the array of range t (on its own thread): with one thread
+    /// the members' loads, else the private array t.
     void
     zero(const unsigned t)
     {
-      if (t == 0)
-        return;
-      std::fill(force_[t - 1].begin(), force_[t - 1].end(), V::Zero());
-      std::fill(torque_[t - 1].begin(), torque_[t - 1].end(), Rotation<dim>::zero());
+      if (threads_ == 1)
+        {
+          std::fill(base_force_, base_force_ + n_, V::Zero());
+          std::fill(base_torque_, base_torque_ + n_, Rotation<dim>::zero());
+          return;
+        }
+      std::fill(force_[t].begin(), force_[t].end(), V::Zero());
+      std::fill(torque_[t].begin(), torque_[t].end(), Rotation<dim>::zero());
     }
 
     unsigned
@@ -71,34 +82,47 @@ namespace rockfill::dem
     V *
     force(const unsigned t)
     {
-      return t == 0 ? base_force_ : force_[t - 1].data();
+      return threads_ == 1 ? base_force_ : force_[t].data();
     }
 
     Angular *
     torque(const unsigned t)
     {
-      return t == 0 ? base_torque_ : torque_[t - 1].data();
+      return threads_ == 1 ? base_torque_ : torque_[t].data();
     }
 
-    /// Adds the private arrays to the members' loads (thread order).
+    /// Members' loads of the members [m0, m1) := sum of the private arrays
+    /// in thread order (nothing to do with one thread).
     void
-    reduce()
+    reduce_members(const unsigned m0, const unsigned m1)
     {
       if (threads_ == 1)
         return;
-      parallel_for(n_, [this](const unsigned m) {
-        V       f = base_force_[m];
-        Angular q = base_torque_[m];
-        for (unsigned t = 0; t + 1 < threads_; ++t)
-          {
-            f += force_[t][m];
-            q += torque_[t][m];
-          }
-        base_force_[m]  = f;
-        base_torque_[m] = q;
-      });
+      const unsigned T = threads_;
+      for (unsigned m = m0; m < m1; ++m)
+        {
+          V       f = force_[0][m];
+          Angular q = torque_[0][m];
+          for (unsigned t = 1; t < T; ++t)
+            {
+              f += force_[t][m];
+              q += torque_[t][m];
+            }
+          base_force_[m]  = f;
+          base_torque_[m] = q;
+        }
+    }
+
+    /// Ends the step's accumulation once every member was reduced.
+    void
+    finish()
+    {
       threads_ = 1;
     }
+
+    /// reduce_members() for all members, on the T threads; then finish().
+    void
+    reduce();
 
   private:
     unsigned                          threads_ = 1, n_ = 0;
@@ -147,5 +171,17 @@ namespace rockfill::dem
     for (unsigned t = 0; t < T; ++t)
       f(t, cut[t], cut[t + 1]);
 #endif
+  }
+
+  template <int dim>
+  inline void
+  ThreadLoads<dim>::reduce()
+  {
+    if (threads_ > 1)
+      for_each_range(threads_, n_, nullptr,
+                     [this](unsigned, const unsigned m0, const unsigned m1) {
+                       reduce_members(m0, m1);
+                     });
+    finish();
   }
 } // namespace rockfill::dem
