@@ -54,7 +54,10 @@ namespace rockfill::cases
                    const std::function<std::string()> &status)
   {
     if (start_time_ < 0)
-      start_time_ = sim_time;
+      {
+        start_time_  = sim_time;
+        start_steps_ = steps; // a resumed stage starts with its earlier steps
+      }
     if (!enabled_ || (++calls_ & 63u) != 0)
       return;
     const auto   now = Clock::now();
@@ -81,7 +84,9 @@ namespace rockfill::cases
   {
     const double wall =
       std::chrono::duration<double>(Clock::now() - start_).count();
-    const double rate = wall > 0 ? steps / wall : 0.0;
+    // steps of this process: a resumed stage counts its earlier steps in
+    // `steps`, but not the wall time they took
+    const double rate = wall > 0 ? (steps - std::min(steps, start_steps_)) / wall : 0.0;
     // fraction done: by simulated time or by steps, whichever is further
     double done = 0.0;
     if (end_time_ > 0 && start_time_ >= 0)

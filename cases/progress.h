@@ -49,5 +49,6 @@ namespace rockfill::cases
     double            log_interval_ = 10.0;
     unsigned          calls_        = 0;
     double            start_time_   = -1.0;
+    unsigned long     start_steps_  = 0; ///< steps at the first update
   };
 } // namespace rockfill::cases

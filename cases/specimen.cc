@@ -457,9 +457,28 @@ namespace rockfill::cases
             dropped_max = std::max(dropped_max, drop[b]);
           }
       }
+    // the grains in spatial order: rows of height D_max from the bottom,
+    // each from left to right. Members that touch then have nearby indices,
+    // so a thread's share of the members (a contiguous range) is a band of
+    // the specimen and its neighbours are mostly in its own share (cache
+    // locality; the exo-disks come in order of size, at random places)
+    std::vector<unsigned> order(n_exo);
     for (unsigned b = 0; b < n_exo; ++b)
+      order[b] = b;
+    {
+      const double y0 = exo.walls[bottom_wall].a.y();
+      auto row = [&](const unsigned b) {
+        return static_cast<long>(std::floor((centre[b].y() - y0) / p.d_max));
+      };
+      std::stable_sort(order.begin(), order.end(), [&](const unsigned a, const unsigned b) {
+        const long ra = row(a), rb = row(b);
+        return ra != rb ? ra < rb : centre[a].x() < centre[b].x();
+      });
+    }
+    for (unsigned k = 0; k < n_exo; ++k)
       {
-        const double R      = grain[b].exo_radius;
+        const unsigned b    = order[k];
+        const double   R    = grain[b].exo_radius;
         const double bond_r = gparams.radius_multiplier * gparams.builder.member_ratio * R;
         dem::BondProperties bp;
         const auto          sec = dem::BondSection2D::of_radius(bond_r);
@@ -467,9 +486,9 @@ namespace rockfill::cases
         bp.tensile_strength  = p.prep_bond_strength;
         bp.shear_strength    = p.prep_bond_strength;
         bp.radius_multiplier = gparams.radius_multiplier;
-        dem::add_grain(sim, grain[b], centre[b], angle[b], p.density, bp, b);
+        dem::add_grain(sim, grain[b], centre[b], angle[b], p.density, bp, k);
         sp.exo_radii.push_back(R);
-        sp.body_grain.resize(sim.particles.n_bodies(), b);
+        sp.body_grain.resize(sim.particles.n_bodies(), k);
       }
     sim.walls = exo.walls;
     for (auto &w : sim.walls)

@@ -9,6 +9,10 @@
 set -e
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${ROCKFILL_SANITIZE_BUILD:-$root/build-sanitize}
+# set before the build too: catch_discover_tests runs the test programs
+# to list their tests
+export ASAN_OPTIONS=detect_leaks=0:abort_on_error=0:halt_on_error=1
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DROCKFILL_SANITIZE=ON \
   -DROCKFILL_NATIVE=OFF
 if [ -n "$ROCKFILL_SANITIZE_TARGETS" ]; then
@@ -17,7 +21,5 @@ if [ -n "$ROCKFILL_SANITIZE_TARGETS" ]; then
 else
   cmake --build "$build" -j "$(nproc)"
 fi
-export ASAN_OPTIONS=detect_leaks=0:abort_on_error=0:halt_on_error=1
-export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 cd "$build"
 ctest --output-on-failure -j "$(nproc)" "$@"
