@@ -83,7 +83,11 @@ TEST_CASE("packed specimen in FE walls: DEM force == FE load at every "
 
   sim.initialise();
   double ratio = 1;
-  while (sim.n_steps() < 150000)
+  // the packing comes to rest (ratio 1e-4) after 137 000 steps in the
+  // -march=native Release build; a build without FMA contractions follows
+  // another trajectory (ratio 3.2e-3 after 150 000 steps in the sanitizer
+  // build): a budget of 400 000 steps, which a settled run never uses
+  while (sim.n_steps() < 400000)
     {
       for (int k = 0; k < 499; ++k)
         sim.step();
