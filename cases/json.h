@@ -2,12 +2,12 @@
 // non-finite numbers are written as null.
 #pragma once
 
+#include <deque>
 #include <memory>
 #include <ostream>
 #include <string>
 #include <utility>
 #include <variant>
-#include <deque>
 #include <vector>
 
 namespace rockfill::cases

@@ -14,6 +14,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <numeric>
 #include <random>
 #include <sstream>
 
@@ -463,8 +464,7 @@ namespace rockfill::cases
     // the specimen and its neighbours are mostly in its own share (cache
     // locality; the exo-disks come in order of size, at random places)
     std::vector<unsigned> order(n_exo);
-    for (unsigned b = 0; b < n_exo; ++b)
-      order[b] = b;
+    std::iota(order.begin(), order.end(), 0u);
     {
       const double y0 = exo.walls[bottom_wall].a.y();
       auto row = [&](const unsigned b) {

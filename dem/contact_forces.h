@@ -43,9 +43,9 @@ namespace rockfill::dem
    *
    * `loads` must have been begun for this step; the member-pair pass
    * zeroes its arrays (member pairs run on loads.threads() threads, the
-   * walls on one; loads.reduce() completes the member loads). With `diagnostics` the
-   * tally also sums |F| and the stored elastic energy (a few percent
-   * slower).
+   * walls on one; loads.reduce() completes the member loads). With
+   * `diagnostics` the tally also sums |F| and the stored elastic energy (a
+   * few percent slower).
    */
   template <int dim>
   ContactTally

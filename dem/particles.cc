@@ -137,14 +137,6 @@ namespace rockfill::dem
 
   template <int dim>
   void
-  Particles<dim>::clear_member_loads()
-  {
-    std::fill(mforce.begin(), mforce.end(), V::Zero());
-    std::fill(mtorque.begin(), mtorque.end(), R::zero());
-  }
-
-  template <int dim>
-  void
   Particles<dim>::reduce_member_loads(const unsigned b0, const unsigned b1)
   {
     // F = sum F_m;  M = sum (x_m - x_b) x F_m + sum M_m   (physics.md §3)

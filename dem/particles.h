@@ -101,10 +101,6 @@ namespace rockfill::dem
     void
     update_members(unsigned b0, unsigned b1);
 
-    /// Zeroes the member loads (start of a force evaluation).
-    void
-    clear_member_loads();
-
     /// Body force and torque (about the body centroid) from member loads.
     void
     reduce_member_loads();

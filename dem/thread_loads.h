@@ -42,17 +42,19 @@ namespace rockfill::dem
     {
       const unsigned n = p.n_members();
       threads_         = std::max(1u, T);
-      if (threads_ > 1 && force_.size() < threads_)
-        {
-          force_.resize(threads_);
-          torque_.resize(threads_);
-        }
       if (threads_ > 1)
-        for (unsigned t = 0; t < threads_; ++t)
-          {
-            force_[t].resize(n);
-            torque_[t].resize(n);
-          }
+        {
+          if (force_.size() < threads_)
+            {
+              force_.resize(threads_);
+              torque_.resize(threads_);
+            }
+          for (unsigned t = 0; t < threads_; ++t)
+            {
+              force_[t].resize(n);
+              torque_[t].resize(n);
+            }
+        }
       base_force_  = p.mforce.data();
       base_torque_ = p.mtorque.data();
       n_           = n;
