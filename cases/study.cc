@@ -260,6 +260,7 @@ namespace rockfill::cases
       std::vector<Assignment> overrides; ///< with the study file as origin
       // results
       int         exit_status = -1;
+      bool        reused      = false; ///< read back (--reuse), not run
       bool        ok          = false;
       std::string reason;
       double      wall_clock  = std::nan(""), run_total = std::nan("");
@@ -619,9 +620,35 @@ namespace rockfill::cases
       return pid;
     }
 
+    /// Whether a variant's folder holds a finished run (summary.json status
+    /// ok) that the same command wrote: `rockfill study --reuse` reads such
+    /// a variant back instead of running it again.
+    bool
+    finished_by(const std::string &dir, const std::string &command_file,
+                const std::string &command)
+    {
+      std::ifstream in(command_file);
+      if (!in)
+        return false;
+      std::stringstream old;
+      old << in.rdbuf();
+      if (old.str() != command)
+        return false;
+      try
+        {
+          boost::property_tree::ptree t;
+          boost::property_tree::read_json((fs::path(dir) / "summary.json").string(), t);
+          return t.get<std::string>("status", "") == "ok";
+        }
+      catch (const std::exception &)
+        {
+          return false;
+        }
+    }
+
     void
     run_variants(Study &st, const std::string &exe, const std::string &out_dir,
-                 const bool quiet)
+                 const bool quiet, const bool reuse)
     {
       using Clock = std::chrono::steady_clock;
       std::vector<Process> running;
@@ -666,16 +693,35 @@ namespace rockfill::cases
                 add(a);
               if (!st.plots)
                 args.insert(args.end(), {"--set", "output/plots=false"});
+              std::string command;
+              for (const auto &a : args)
+                command += "'" + a + "' ";
+              command += "\n";
+              const fs::path command_file = logs / (v.folder + ".command.txt");
+              if (reuse && finished_by(dir, command_file.string(), command))
+                {
+                  // its figures (wall-clock from its own summary.json) are
+                  // read back by compute_errors()
+                  v.exit_status = 0;
+                  v.reused      = true;
+                  ++done;
+                  ++next;
+                  if (!quiet)
+                    std::cout << "rockfill study: [" << done << "/" << n << "] variant '"
+                              << v.name << "': reused (finished by the same command)\n"
+                              << std::flush;
+                  continue;
+                }
               {
-                std::ofstream cmd(logs / (v.folder + ".command.txt"));
-                for (const auto &a : args)
-                  cmd << "'" << a << "' ";
-                cmd << "\n";
+                std::ofstream cmd(command_file);
+                cmd << command;
               }
               running.push_back({spawn(args, (logs / (v.folder + ".log")).string()), next,
                                  Clock::now()});
               ++next;
             }
+          if (running.empty())
+            continue; // every variant left was reused
           int         raw = 0;
           const pid_t pid = waitpid(-1, &raw, 0);
           if (pid < 0)
@@ -887,6 +933,7 @@ namespace rockfill::cases
           vj.set("exit_status", v.exit_status);
           vj.set("wall_clock_s", v.run_total);
           vj.set("process_wall_clock_s", v.wall_clock);
+          vj.set("reused", v.reused);
           vj.set("error", v.error);
           Json &ej = vj["errors"] = Json::object();
           for (const auto &[m, x] : v.errors)
@@ -932,7 +979,7 @@ namespace rockfill::cases
       {
         std::string file, output, base;
         std::vector<Assignment> sets;
-        bool        quiet = false;
+        bool        quiet = false, reuse = false;
         long        jobs  = 0;
         for (int k = 2; k < argc; ++k)
           {
@@ -954,13 +1001,15 @@ namespace rockfill::cases
               }
             else if (a == "--quiet")
               quiet = true;
+            else if (a == "--reuse")
+              reuse = true;
             else if (a == "--base")
               base = value();
             else if (a == "--set")
               sets.push_back(parse_override(value()));
             else if (!a.empty() && a[0] == '-')
               throw InputError("unknown option '" + a + "' for 'study'; allowed: "
-                               "--output DIR, --jobs N, --base SCENE, --set P=V, --quiet");
+                               "--output DIR, --jobs N, --base SCENE, --set P=V, --reuse, --quiet");
             else if (file.empty())
               file = a;
             else
@@ -1005,7 +1054,7 @@ namespace rockfill::cases
                                   " at a time: wall-clocks are NOT comparable (untimed)")
                     << "\n"
                     << std::flush;
-        run_variants(st, exe, out_dir, quiet);
+        run_variants(st, exe, out_dir, quiet, reuse);
         compute_errors(st, out_dir);
         std::string command;
         for (int k = 0; k < argc; ++k)

@@ -290,3 +290,72 @@ TEST_CASE("a time step forced above the critical one is caught by the "
   REQUIRE(at != std::string::npos);
   CHECK(std::stoul(reason.substr(at + 8)) <= 400);
 }
+
+TEST_CASE("study --reuse: variants finished by the same command are read "
+          "back, a changed one runs again",
+          "[study]")
+{
+  namespace fs = std::filesystem;
+  TempDir dir;
+  dir.write("column.txt", column_packing);
+  dir.write("column.prm", column_scene);
+  const std::string two = R"(subsection study
+  set base scene = column.prm
+  set reference  = sf 0.05
+end
+subsection variant sf 0.05
+  set integration/safety factor = 0.05
+end
+subsection variant sf 1
+  set integration/safety factor = 1
+end
+)";
+  dir.write("study.prm", two);
+  const auto r = run_rockfill("study study.prm --output out --quiet", dir);
+  INFO(r.out << r.err);
+  REQUIRE(r.status == 0);
+  const auto csv = CsvData::read(dir / "out/study.csv");
+  REQUIRE(csv.rows.size() == 2);
+  const auto e = csv.column("error"), t = csv.column("wall_clock_s");
+  const fs::path ref_summary = dir / "out/variants/sf_0.05/summary.json",
+                 var_summary = dir / "out/variants/sf_1/summary.json";
+  const auto ref_time = fs::last_write_time(ref_summary),
+             var_time = fs::last_write_time(var_summary);
+
+  // the same study with --reuse runs nothing: the variants' files are
+  // untouched and the table (errors and each variant's own wall-clock) is
+  // the same
+  const auto r2 = run_rockfill("study study.prm --output out --reuse", dir);
+  INFO(r2.out << r2.err);
+  REQUIRE(r2.status == 0);
+  CHECK(r2.out.find("'sf 1': reused") != std::string::npos);
+  CHECK(fs::last_write_time(ref_summary) == ref_time);
+  CHECK(fs::last_write_time(var_summary) == var_time);
+  const auto csv2 = CsvData::read(dir / "out/study.csv");
+  REQUIRE(csv2.rows.size() == 2);
+  for (std::size_t k = 0; k < 2; ++k)
+    {
+      CHECK(csv2.rows[k][e] == csv.rows[k][e]);
+      CHECK(csv2.rows[k][t] == csv.rows[k][t]);
+    }
+
+  // a changed variant (another command line) runs again, the other not
+  auto changed = two;
+  changed.replace(changed.find("safety factor = 1"), 17, "safety factor = 0.9");
+  dir.write("study.prm", changed);
+  const auto r3 = run_rockfill("study study.prm --output out --quiet --reuse", dir);
+  INFO(r3.out << r3.err);
+  REQUIRE(r3.status == 0);
+  CHECK(fs::last_write_time(ref_summary) == ref_time);
+  CHECK(fs::last_write_time(var_summary) != var_time);
+  const auto csv3 = CsvData::read(dir / "out/study.csv");
+  REQUIRE(csv3.rows.size() == 2);
+  CHECK(csv3.rows[0][e] == 0.0);
+  CHECK(csv3.rows[1][e] > 0.0);
+  CHECK(csv3.rows[1][e] != csv.rows[1][e]); // safety 0.9, not 1
+
+  // without --reuse every variant runs again
+  const auto r4 = run_rockfill("study study.prm --output out --quiet", dir);
+  REQUIRE(r4.status == 0);
+  CHECK(fs::last_write_time(ref_summary) != ref_time);
+}
