@@ -12,6 +12,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 using namespace rockfill::testing;
 using rockfill::cases::CsvData;
@@ -104,24 +106,23 @@ subsection output
 end
 )";
 
-  const std::string column_study = R"(# safety factors of the automatic step
-subsection study
-  set base scene = column.prm
-  set reference  = sf 0.05
-end
-subsection variant sf 0.05
-  set integration/safety factor = 0.05
-end
-subsection variant sf 0.2
-  set integration/safety factor = 0.2
-end
-subsection variant sf 0.5
-  set integration/safety factor = 0.5
-end
-subsection variant sf 1
-  set integration/safety factor = 1
-end
-)";
+  /// A study of the column scene over the given safety factors of the
+  /// automatic step, the first one the reference.
+  std::string
+  column_study_of(const std::vector<std::string> &safety_factors)
+  {
+    std::string s = "# safety factors of the automatic step\n"
+                    "subsection study\n"
+                    "  set base scene = column.prm\n"
+                    "  set reference  = sf " +
+                    safety_factors.front() + "\nend\n";
+    for (const auto &f : safety_factors)
+      s += "subsection variant sf " + f + "\n  set integration/safety factor = " + f +
+           "\nend\n";
+    return s;
+  }
+
+  const std::string column_study = column_study_of({"0.05", "0.2", "0.5", "1"});
 } // namespace
 
 TEST_CASE("study metrics: stress at matched strains and strain at the stage "
@@ -299,17 +300,7 @@ TEST_CASE("study --reuse: variants finished by the same command are read "
   TempDir dir;
   dir.write("column.txt", column_packing);
   dir.write("column.prm", column_scene);
-  const std::string two = R"(subsection study
-  set base scene = column.prm
-  set reference  = sf 0.05
-end
-subsection variant sf 0.05
-  set integration/safety factor = 0.05
-end
-subsection variant sf 1
-  set integration/safety factor = 1
-end
-)";
+  const std::string two = column_study_of({"0.05", "1"});
   dir.write("study.prm", two);
   const auto r = run_rockfill("study study.prm --output out --quiet", dir);
   INFO(r.out << r.err);
