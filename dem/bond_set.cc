@@ -92,13 +92,32 @@ namespace rockfill::dem
     const double  *mw  = p.mw.data();
     const double  *rad = p.radius.data();
 
-    // bonds split into equal ranges, one per thread; range t adds its
-    // loads into loads.force(t) (thread_loads.h)
+    // bonds split where their first member changes owner (thread_loads.h;
+    // the bonds of a grain are contiguous and the grains in member order,
+    // so a thread's bonds are mostly between its own members); a member
+    // of another thread gets its load through loads.send()
     const unsigned         T = loads.threads();
     std::vector<BondTally> part(T);
-    for_each_range(T, n, nullptr, [&](const unsigned t, const unsigned k0, const unsigned k1) {
-      V         *mf = loads.force(t);
-      double    *mt = loads.torque(t);
+    std::vector<unsigned>  cut(T + 1, n);
+    cut[0] = 0;
+    for (unsigned t = 1; t < T; ++t)
+      {
+        // bisection for the first bond whose a reaches thread t's members
+        // (well defined even where a is not sorted within a grain)
+        unsigned lo = cut[t - 1], hi = n;
+        while (lo < hi)
+          {
+            const unsigned mid = lo + (hi - lo) / 2;
+            if (a[mid] < loads.member_cut(t))
+              lo = mid + 1;
+            else
+              hi = mid;
+          }
+        cut[t] = lo;
+      }
+    for_each_cut(T, cut.data(), [&](const unsigned t, const unsigned k0, const unsigned k1) {
+      V         *mf = loads.force();
+      double    *mt = loads.torque();
       BondTally  pt; // local: stores through mf/mt cannot touch it
       // local copies of the captured values (see contact_forces.cc)
       const V *const      mx_ = mx, *const mv_ = mv;
@@ -140,10 +159,20 @@ namespace rockfill::dem
           stress_ratio[k]     = ratio;
           pt.max_stress_ratio = std::max(pt.max_stress_ratio, ratio);
           const V F           = -l.fn * nrm + l.fs * tan;
-          mf[ib] += F;
-          mf[ia] -= F;
-          mt[ib] += -ab * l.fs + l.m;
-          mt[ia] += -aa * l.fs - l.m;
+          if (loads.owns(t, ib))
+            {
+              mf[ib] += F;
+              mt[ib] += -ab * l.fs + l.m;
+            }
+          else
+            loads.send(t, ib, F, -ab * l.fs + l.m);
+          if (loads.owns(t, ia))
+            {
+              mf[ia] -= F;
+              mt[ia] += -aa * l.fs - l.m;
+            }
+          else
+            loads.send(t, ia, -F, -aa * l.fs - l.m);
           if (diagnostics)
             {
               const double f = F.norm();

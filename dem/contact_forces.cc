@@ -30,7 +30,6 @@ namespace rockfill::dem
                     ContactTally        &tally)
     {
       using V            = Vec<2>;
-      const unsigned n   = p.n_members();
       const V       *mx  = p.mx.data();
       const V       *mv  = p.mv.data();
       const double  *mw  = p.mw.data();
@@ -45,14 +44,15 @@ namespace rockfill::dem
       const double cn0 = 2.0 * law.damping_n * std::sqrt(kn * p.mass_scale);
       const double cs0 = 2.0 * law.damping_s * std::sqrt(ks * p.mass_scale);
 
-      // rows split into ranges of about equal pair counts, one per thread;
-      // range t adds its loads into loads.force(t) (thread_loads.h)
+      // the rows of thread t's own members (thread_loads.h): a partner of
+      // another thread gets its load through loads.send()
       const unsigned            T = loads.threads();
       std::vector<ContactTally> part(T);
-      for_each_range(T, n, rb, [&](const unsigned t, const unsigned r0, const unsigned r1) {
+      for_each_cut(T, loads.member_cuts(), [&](const unsigned t, const unsigned r0,
+                                               const unsigned r1) {
         loads.zero(t);
-        V      *mf = loads.force(t);
-        double *mt = loads.torque(t);
+        V      *mf = loads.force();
+        double *mt = loads.torque();
         // local copies: the stores through mf/mt could alias the captured
         // doubles, which would then be reloaded at every pair
         const V *const        mx_ = mx, *const mv_ = mv;
@@ -103,8 +103,13 @@ namespace rockfill::dem
                 const V F = f.fn * nrm + f.fs * tan;
                 fi -= F;
                 ti -= ai * f.fs;
-                mf[j] += F;
-                mt[j] -= aj * f.fs;
+                if (j - r0 < r1 - r0) // loads.owns(t, j)
+                  {
+                    mf[j] += F;
+                    mt[j] -= aj * f.fs;
+                  }
+                else
+                  loads.send(t, j, F, -aj * f.fs);
                 ++n_contacts;
                 if constexpr (diagnostics)
                   {
@@ -138,9 +143,9 @@ namespace rockfill::dem
                   ContactTally          &tally)
     {
       using V = Vec<2>;
-      // one thread: the loads of range 0 (thread_loads.h)
-      V      *mf = loads.force(0);
-      double *mt = loads.torque(0);
+      // one thread: straight into the members' loads (thread_loads.h)
+      V      *mf = loads.force();
+      double *mt = loads.torque();
       for (std::size_t w = 0; w < walls.size(); ++w)
         {
           Wall<2> &wall = walls[w];

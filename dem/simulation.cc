@@ -300,22 +300,22 @@ namespace rockfill::dem
     IntegrationTally it;
     if (T > 1 && !diag && post_force_hooks.empty())
       {
-        // one parallel pass over the bodies, split by member count: each
-        // thread sums the loads of the members of its bodies, reduces them
-        // to the bodies, integrates those and updates their members, so
-        // that these data stay in one core's cache. The arithmetic of every
-        // member and body is that of the serial path below.
+        // one parallel pass over the bodies: each thread adds the loads
+        // that the others sent to its members, reduces its members' loads
+        // to its bodies, integrates those and updates their members, so
+        // that these data stay in one core's cache (thread_loads.h). The
+        // arithmetic of every member and body is that of the serial path
+        // below.
         t0                      = Clock::now();
-        const unsigned *mb      = particles.member_begin.data();
         const Vec<dim>  gravity = settings.gravity;
         const double    alpha = settings.local_damping, dt_prev = dt_prev_, dt = dt_;
-        for_each_range(T, particles.n_bodies(), mb,
-                       [&](unsigned, const unsigned b0, const unsigned b1) {
-                         thread_loads_.reduce_members(mb[b0], mb[b1]);
-                         particles.reduce_member_loads(b0, b1);
-                         integrate_bodies(particles, gravity, alpha, dt_prev, dt, b0, b1);
-                         particles.update_members(b0, b1);
-                       });
+        for_each_cut(T, thread_loads_.body_cuts(),
+                     [&](const unsigned t, const unsigned b0, const unsigned b1) {
+                       thread_loads_.apply_received(t);
+                       particles.reduce_member_loads(b0, b1);
+                       integrate_bodies(particles, gravity, alpha, dt_prev, dt, b0, b1);
+                       particles.update_members(b0, b1);
+                     });
         thread_loads_.finish();
         profile_.seconds[StepProfile::integration] += seconds_since(t0);
       }

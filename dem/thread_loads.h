@@ -1,7 +1,11 @@
-// Race-free accumulation of member loads by several threads: with one
-// thread the loads go straight into the members' arrays; with T > 1 thread
-// t adds into a private array, and the T arrays are then summed into the
-// members' arrays in thread order.
+// Race-free accumulation of member loads by several threads. The bodies
+// are split into T contiguous ranges of about equal member counts, and
+// thread t owns the members of range t: it adds the loads of its own
+// members straight into the members' arrays, and those of another
+// thread's members into a short list for that owner, which the owner adds
+// when it integrates its bodies. With members numbered in spatial order
+// (cases/specimen.cc) and the passes split along the same member ranges,
+// the lists hold only the pairs across a range boundary.
 #pragma once
 
 #include "parallel.h"
@@ -15,18 +19,21 @@ namespace rockfill::dem
   /**
    * @brief The member-load accumulators of the force passes of one step.
    *
-   * A pass over pairs or bonds split into T contiguous ranges (range t on
-   * thread t) adds the loads of range t into force(t)/torque(t): with
-   * T = 1 the members' own mforce/mtorque, with T > 1 a private array of
-   * range t. Passes on one thread (the walls) add into force(0).
-   * reduce_members() sets the members' loads to the sum of the private
-   * arrays, member by member, in the order t = 0, 1, ...; each thread can
-   * do this for the members it integrates next, so that the sums and the
-   * integration run on the same core. For a fixed T the floating-point
-   * operations and their order are fixed, so results are bitwise
-   * reproducible; with T = 1 the order is that of a serial loop.
-   * Different T sum the same terms in a different order: results agree to
-   * round-off.
+   * begin() splits the bodies into T ranges of about equal member counts
+   * (body_cut(), member_cut()); range t is owned by thread t. A pass over
+   * pairs or bonds runs its part t on thread t, which calls zero(t) first
+   * (contact pass) and adds the load of member m directly into the
+   * members' mforce/mtorque when owns(t, m), else with send(t, m, F, M)
+   * into a list for m's owner. Passes on one thread (the walls) add into
+   * the members' arrays directly. apply_received(o), on thread o, adds the
+   * lists of the other threads for o's members, in thread order, before
+   * o reduces them to its bodies. For a fixed T the operations and their
+   * order are fixed, so results are bitwise reproducible; with T = 1 every
+   * member is owned and the order is that of a serial loop. Different T sum
+   * the same terms in a different order: results agree to round-off.
+   * Nothing is shared between the threads' own members, so no core reads
+   * the other's load arrays (measured before: a private array per thread,
+   * summed member by member, cost as much at 2 threads as at 1).
    */
   template <int dim>
   class ThreadLoads
@@ -35,44 +42,30 @@ namespace rockfill::dem
     using V       = Vec<dim>;
     using Angular = typename Rotation<dim>::Angular;
 
-    /// Starts a step with T ranges for the members of p; the first pass
-    /// calls zero(t) on thread t before it adds anything.
+    /// Starts a step with T ranges of the bodies of p (member-balanced).
     void
     begin(Particles<dim> &p, const unsigned T)
     {
-      const unsigned n = p.n_members();
-      threads_         = std::max(1u, T);
-      if (threads_ > 1)
+      threads_       = std::max(1u, T);
+      n_             = p.n_members();
+      base_force_    = p.mforce.data();
+      base_torque_   = p.mtorque.data();
+      const unsigned  nb = p.n_bodies();
+      const unsigned *mb = p.member_begin.data();
+      body_cut_.assign(threads_ + 1, nb);
+      member_cut_.assign(threads_ + 1, n_);
+      body_cut_[0] = member_cut_[0] = 0;
+      for (unsigned t = 1; t < threads_; ++t)
         {
-          if (force_.size() < threads_)
-            {
-              force_.resize(threads_);
-              torque_.resize(threads_);
-            }
-          for (unsigned t = 0; t < threads_; ++t)
-            {
-              force_[t].resize(n);
-              torque_[t].resize(n);
-            }
+          // first body whose first member reaches t/T of the members
+          const unsigned long target = static_cast<unsigned long>(mb[nb]) * t / threads_;
+          body_cut_[t] = std::max(
+            body_cut_[t - 1],
+            static_cast<unsigned>(std::lower_bound(mb, mb + nb, target) - mb));
+          member_cut_[t] = mb[body_cut_[t]];
         }
-      base_force_  = p.mforce.data();
-      base_torque_ = p.mtorque.data();
-      n_           = n;
-    }
-
-    /// Zeroes the array of range t (on its own thread): with one thread
-    /// the members' loads, else the private array t.
-    void
-    zero(const unsigned t)
-    {
-      if (threads_ == 1)
-        {
-          std::fill(base_force_, base_force_ + n_, V::Zero());
-          std::fill(base_torque_, base_torque_ + n_, Rotation<dim>::zero());
-          return;
-        }
-      std::fill(force_[t].begin(), force_[t].end(), V::Zero());
-      std::fill(torque_[t].begin(), torque_[t].end(), Rotation<dim>::zero());
+      if (sent_.size() < threads_ * threads_)
+        sent_.resize(threads_ * threads_);
     }
 
     unsigned
@@ -81,58 +74,134 @@ namespace rockfill::dem
       return threads_;
     }
 
-    V *
-    force(const unsigned t)
+    /// Bodies [body_cut(t), body_cut(t + 1)) form range t.
+    unsigned
+    body_cut(const unsigned t) const
     {
-      return threads_ == 1 ? base_force_ : force_[t].data();
+      return body_cut_[t];
+    }
+
+    /// Members [member_cut(t), member_cut(t + 1)) are owned by thread t.
+    unsigned
+    member_cut(const unsigned t) const
+    {
+      return member_cut_[t];
+    }
+
+    /// The T + 1 cuts (for for_each_cut()).
+    const unsigned *
+    body_cuts() const
+    {
+      return body_cut_.data();
+    }
+
+    const unsigned *
+    member_cuts() const
+    {
+      return member_cut_.data();
+    }
+
+    /// Zeroes the loads of thread t's members and empties its lists (on
+    /// thread t, before its first pass adds anything).
+    void
+    zero(const unsigned t)
+    {
+      std::fill(base_force_ + member_cut_[t], base_force_ + member_cut_[t + 1], V::Zero());
+      std::fill(base_torque_ + member_cut_[t], base_torque_ + member_cut_[t + 1],
+                Rotation<dim>::zero());
+      for (unsigned o = 0; o < threads_; ++o)
+        sent_[t * threads_ + o].clear();
+    }
+
+    /// The members' load arrays (own members of every thread).
+    V *
+    force()
+    {
+      return base_force_;
     }
 
     Angular *
-    torque(const unsigned t)
+    torque()
     {
-      return threads_ == 1 ? base_torque_ : torque_[t].data();
+      return base_torque_;
     }
 
-    /// Members' loads of the members [m0, m1) := sum of the private arrays
-    /// in thread order (nothing to do with one thread).
+    /// Whether member m is thread t's own.
+    bool
+    owns(const unsigned t, const unsigned m) const
+    {
+      return m - member_cut_[t] < member_cut_[t + 1] - member_cut_[t];
+    }
+
+    /// Thread t's load (F, M) on member m of another thread, for its owner.
     void
-    reduce_members(const unsigned m0, const unsigned m1)
+    send(const unsigned t, const unsigned m, const V &F, const Angular &M)
     {
-      if (threads_ == 1)
-        return;
-      const unsigned T = threads_;
-      for (unsigned m = m0; m < m1; ++m)
-        {
-          V       f = force_[0][m];
-          Angular q = torque_[0][m];
-          for (unsigned t = 1; t < T; ++t)
-            {
-              f += force_[t][m];
-              q += torque_[t][m];
-            }
-          base_force_[m]  = f;
-          base_torque_[m] = q;
-        }
+      const unsigned o = static_cast<unsigned>(
+        std::upper_bound(member_cut_.begin() + 1, member_cut_.end() - 1, m) -
+        (member_cut_.begin() + 1));
+      sent_[t * threads_ + o].push_back({m, F, M});
     }
 
-    /// Ends the step's accumulation once every member was reduced.
+    /// Adds the loads that the other threads sent to thread o's members,
+    /// in thread order (on thread o).
+    void
+    apply_received(const unsigned o)
+    {
+      for (unsigned t = 0; t < threads_; ++t)
+        for (const Sent &e : sent_[t * threads_ + o])
+          {
+            base_force_[e.m] += e.F;
+            base_torque_[e.m] += e.M;
+          }
+    }
+
+    /// Ends the step's accumulation.
     void
     finish()
     {
       threads_ = 1;
+      member_cut_.assign({0u, n_});
     }
 
-    /// reduce_members() for all members, on the T threads; then finish().
+    /// apply_received() for every thread, on the T threads; then finish().
     void
     reduce();
 
   private:
-    unsigned                          threads_ = 1, n_ = 0;
-    V                                *base_force_  = nullptr;
-    Angular                          *base_torque_ = nullptr;
-    std::vector<std::vector<V>>       force_;
-    std::vector<std::vector<Angular>> torque_;
+    struct Sent
+    {
+      unsigned m;
+      V        F;
+      Angular  M;
+    };
+    unsigned                       threads_ = 1, n_ = 0;
+    V                             *base_force_  = nullptr;
+    Angular                       *base_torque_ = nullptr;
+    std::vector<unsigned>          body_cut_{0u, 0u}, member_cut_{0u, 0u};
+    std::vector<std::vector<Sent>> sent_;
   };
+
+  /// f(t, cut[t], cut[t + 1]) for t < T, range t on thread t (T <= 1: f(0,
+  /// cut[0], cut[1]) without an OpenMP region).
+  template <class F>
+  inline void
+  for_each_cut(const unsigned T, const unsigned *cut, F &&f)
+  {
+    if (T <= 1)
+      {
+        f(0u, cut[0], cut[1]);
+        return;
+      }
+#ifdef ROCKFILL_WITH_OPENMP
+#  pragma omp parallel for schedule(static, 1) num_threads(T)
+    for (unsigned t = 0; t < T; ++t)
+      f(t, cut[t], cut[t + 1]);
+#else
+    for (unsigned t = 0; t < T; ++t)
+      f(t, cut[t], cut[t + 1]);
+#endif
+  }
 
   /**
    * f(t, begin, end) for the T ranges [begin, end) of [0, n) whose
@@ -165,14 +234,7 @@ namespace rockfill::dem
           cut[t] = static_cast<unsigned>(static_cast<unsigned long>(n) * t / T);
         cut[t] = std::max(cut[t], cut[t - 1]);
       }
-#ifdef ROCKFILL_WITH_OPENMP
-#  pragma omp parallel for schedule(static, 1) num_threads(T)
-    for (unsigned t = 0; t < T; ++t)
-      f(t, cut[t], cut[t + 1]);
-#else
-    for (unsigned t = 0; t < T; ++t)
-      f(t, cut[t], cut[t + 1]);
-#endif
+    for_each_cut(T, cut.data(), f);
   }
 
   template <int dim>
@@ -180,10 +242,8 @@ namespace rockfill::dem
   ThreadLoads<dim>::reduce()
   {
     if (threads_ > 1)
-      for_each_range(threads_, n_, nullptr,
-                     [this](unsigned, const unsigned m0, const unsigned m1) {
-                       reduce_members(m0, m1);
-                     });
+      for_each_cut(threads_, body_cut_.data(),
+                   [this](const unsigned t, unsigned, unsigned) { apply_received(t); });
     finish();
   }
 } // namespace rockfill::dem
