@@ -118,6 +118,8 @@ namespace rockfill::dem
     for_each_cut(T, cut.data(), [&](const unsigned t, const unsigned k0, const unsigned k1) {
       V         *mf = loads.force();
       double    *mt = loads.torque();
+      // thread t's own members [lo, lo + own) (loads.owns(t, m))
+      const unsigned lo = loads.member_cut(t), own = loads.member_cut(t + 1) - lo;
       BondTally  pt; // local: stores through mf/mt cannot touch it
       // local copies of the captured values (see contact_forces.cc)
       const V *const      mx_ = mx, *const mv_ = mv;
@@ -159,14 +161,14 @@ namespace rockfill::dem
           stress_ratio[k]     = ratio;
           pt.max_stress_ratio = std::max(pt.max_stress_ratio, ratio);
           const V F           = -l.fn * nrm + l.fs * tan;
-          if (loads.owns(t, ib))
+          if (ib - lo < own)
             {
               mf[ib] += F;
               mt[ib] += -ab * l.fs + l.m;
             }
           else
             loads.send(t, ib, F, -ab * l.fs + l.m);
-          if (loads.owns(t, ia))
+          if (ia - lo < own)
             {
               mf[ia] -= F;
               mt[ia] += -aa * l.fs - l.m;
