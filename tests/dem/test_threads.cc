@@ -133,3 +133,54 @@ TEST_CASE("threads: 1 and 2 threads agree to round-off", "[threads]")
   CHECK(std::abs(a1.kinetic_energy - a2.kinetic_energy) <=
         1e-9 * std::abs(a1.kinetic_energy));
 }
+
+TEST_CASE("threads: owner-computes accumulation of member loads by hand", "[threads]")
+{
+  // bodies: a clump of 4 members, then 6 single disks (10 members); two
+  // owners: the first body whose first member reaches 10 / 2 = 5 members
+  // is body 2 (members 5..9), so thread 0 owns bodies 0-1 (members 0-4)
+  Particles<2> p;
+  p.add_body({Vec<2>(0, 0), Vec<2>(1, 0), Vec<2>(0, 1), Vec<2>(1, 1)}, {0.5, 0.5, 0.5, 0.5},
+             1000.0);
+  for (int k = 0; k < 6; ++k)
+    p.add_disk(Vec<2>(3.0 + k, 0), 0.5, 1000.0);
+  p.mforce.assign(p.n_members(), Vec<2>(9, 9)); // garbage from a last step
+  p.mtorque.assign(p.n_members(), 9.0);
+  ThreadLoads<2> loads;
+  loads.begin(p, 2);
+  REQUIRE(loads.threads() == 2);
+  CHECK(loads.body_cut(1) == 2);
+  CHECK(loads.member_cut(1) == 5);
+  CHECK(loads.member_cut(2) == 10);
+  CHECK(loads.owns(0, 4));
+  CHECK_FALSE(loads.owns(0, 5));
+  CHECK(loads.owns(1, 9));
+  CHECK_FALSE(loads.owns(1, 0));
+  loads.zero(0);
+  loads.zero(1);
+  for (unsigned m = 0; m < 10; ++m)
+    CHECK(p.mforce[m] == Vec<2>::Zero());
+  // thread 0: a pair (3, 6) with force F on 6 and -F on 3; thread 1: a
+  // pair (7, 4) and its own member 8
+  const Vec<2> F(1.5, -2.0), G(0.25, 4.0);
+  p.mforce[3] -= F;
+  p.mtorque[3] += 0.1;
+  loads.send(0, 6, F, 0.2);
+  p.mforce[7] += G;
+  loads.send(1, 4, -G, -0.3);
+  p.mforce[8] += Vec<2>(1, 1);
+  loads.send(0, 8, Vec<2>(0.5, 0.5), 0.0);
+  loads.apply_received(0);
+  loads.apply_received(1);
+  CHECK(p.mforce[3] == -F);
+  CHECK(p.mforce[6] == F);
+  CHECK(p.mtorque[6] == 0.2);
+  CHECK(p.mforce[4] == -G);
+  CHECK(p.mtorque[4] == -0.3);
+  CHECK(p.mforce[7] == G);
+  CHECK(p.mforce[8] == Vec<2>(1.5, 1.5)); // own term, then the received one
+  CHECK(p.mforce[0] == Vec<2>::Zero());
+  loads.finish();
+  CHECK(loads.threads() == 1);
+  CHECK(loads.owns(0, 9)); // one thread owns everything
+}
