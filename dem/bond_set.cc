@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <type_traits>
 
 namespace rockfill::dem
 {
@@ -115,7 +116,9 @@ namespace rockfill::dem
           }
         cut[t] = lo;
       }
-    for_each_cut(T, cut.data(), [&](const unsigned t, const unsigned k0, const unsigned k1) {
+    // split: whether a member can be another thread's (T > 1); with one
+    // thread every member is owned and the tests are compiled out
+    auto bonds = [&](auto split, const unsigned t, const unsigned k0, const unsigned k1) {
       V         *mf = loads.force();
       double    *mt = loads.torque();
       // thread t's own members [lo, lo + own) (loads.owns(t, m))
@@ -161,14 +164,14 @@ namespace rockfill::dem
           stress_ratio[k]     = ratio;
           pt.max_stress_ratio = std::max(pt.max_stress_ratio, ratio);
           const V F           = -l.fn * nrm + l.fs * tan;
-          if (ib - lo < own)
+          if (!decltype(split)::value || ib - lo < own)
             {
               mf[ib] += F;
               mt[ib] += -ab * l.fs + l.m;
             }
           else
             loads.send(t, ib, F, -ab * l.fs + l.m);
-          if (ia - lo < own)
+          if (!decltype(split)::value || ia - lo < own)
             {
               mf[ia] -= F;
               mt[ia] += -aa * l.fs - l.m;
@@ -190,7 +193,13 @@ namespace rockfill::dem
             }
         }
       part[t] = pt;
-    });
+    };
+    if (T == 1)
+      bonds(std::false_type{}, 0, 0, n);
+    else
+      for_each_cut(T, cut.data(), [&](const unsigned t, const unsigned k0, const unsigned k1) {
+        bonds(std::true_type{}, t, k0, k1);
+      });
     BondTally tally;
     for (const BondTally &pt : part) // in range order: deterministic
       tally += pt;

@@ -15,6 +15,7 @@
 #include "thread_loads.h"
 
 #include <cmath>
+#include <type_traits>
 
 namespace rockfill::dem
 {
@@ -48,8 +49,9 @@ namespace rockfill::dem
       // another thread gets its load through loads.send()
       const unsigned            T = loads.threads();
       std::vector<ContactTally> part(T);
-      for_each_cut(T, loads.member_cuts(), [&](const unsigned t, const unsigned r0,
-                                               const unsigned r1) {
+      // split: whether a partner can be another thread's (T > 1); with one
+      // thread every member is owned and the test is compiled out
+      auto rows = [&](auto split, const unsigned t, const unsigned r0, const unsigned r1) {
         loads.zero(t);
         V      *mf = loads.force();
         double *mt = loads.torque();
@@ -103,7 +105,7 @@ namespace rockfill::dem
                 const V F = f.fn * nrm + f.fs * tan;
                 fi -= F;
                 ti -= ai * f.fs;
-                if (j - r0 < r1 - r0) // loads.owns(t, j)
+                if (!decltype(split)::value || j - r0 < r1 - r0) // loads.owns(t, j)
                   {
                     mf[j] += F;
                     mt[j] -= aj * f.fs;
@@ -128,7 +130,14 @@ namespace rockfill::dem
         part[t].n_loaded       = n_loaded;
         part[t].sum_force      = sum_force;
         part[t].elastic_energy = energy;
-      });
+      };
+      if (T == 1)
+        rows(std::false_type{}, 0, 0, p.n_members());
+      else
+        for_each_cut(T, loads.member_cuts(),
+                     [&](const unsigned t, const unsigned r0, const unsigned r1) {
+                       rows(std::true_type{}, t, r0, r1);
+                     });
       for (const ContactTally &pt : part) // in range order: deterministic
         tally += pt;
     }

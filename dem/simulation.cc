@@ -284,7 +284,10 @@ namespace rockfill::dem
     const unsigned T = particles.n_members() >= parallel_threshold ?
                          static_cast<unsigned>(n_threads()) :
                          1u;
-    thread_loads_.begin(particles, T);
+    thread_loads_.begin(particles, T,
+                        neighbors_.row_begin.size() == particles.n_members() + 1 ?
+                          neighbors_.row_begin.data() :
+                          nullptr);
     last_tally_ = compute_contact_forces(particles, neighbors_, walls, contact, dt_,
                                          diag, thread_loads_);
     profile_.seconds[StepProfile::contact_forces] += seconds_since(t0);

@@ -19,8 +19,9 @@ namespace rockfill::dem
   /**
    * @brief The member-load accumulators of the force passes of one step.
    *
-   * begin() splits the bodies into T ranges of about equal member counts
-   * (body_cut(), member_cut()); range t is owned by thread t. A pass over
+   * begin() splits the bodies into T ranges of about equal work (members
+   * and neighbour pairs; body_cut(), member_cut()); range t is owned by
+   * thread t. A pass over
    * pairs or bonds runs its part t on thread t, which calls zero(t) first
    * (contact pass) and adds the load of member m directly into the
    * members' mforce/mtorque when owns(t, m), else with send(t, m, F, M)
@@ -42,9 +43,13 @@ namespace rockfill::dem
     using V       = Vec<dim>;
     using Angular = typename Rotation<dim>::Angular;
 
-    /// Starts a step with T ranges of the bodies of p (member-balanced).
+    /// Starts a step with T ranges of the bodies of p, balanced by the
+    /// weight of a member prefix [0, m): m + pair_begin[m] (one unit per
+    /// member for the integration, one per neighbour pair for the contact
+    /// pass, whose rows are the owner's members), or m alone without
+    /// pair_begin (the row starts of the neighbour list, n + 1 entries).
     void
-    begin(Particles<dim> &p, const unsigned T)
+    begin(Particles<dim> &p, const unsigned T, const unsigned *pair_begin = nullptr)
     {
       threads_       = std::max(1u, T);
       n_             = p.n_members();
@@ -55,14 +60,26 @@ namespace rockfill::dem
       body_cut_.assign(threads_ + 1, nb);
       member_cut_.assign(threads_ + 1, n_);
       body_cut_[0] = member_cut_[0] = 0;
+      const auto weight = [&](const unsigned b) -> unsigned long {
+        const unsigned m = mb[b];
+        return pair_begin ? static_cast<unsigned long>(m) + pair_begin[m] : m;
+      };
+      const unsigned long total = weight(nb);
       for (unsigned t = 1; t < threads_; ++t)
         {
-          // first body whose first member reaches t/T of the members
-          const unsigned long target = static_cast<unsigned long>(mb[nb]) * t / threads_;
-          body_cut_[t] = std::max(
-            body_cut_[t - 1],
-            static_cast<unsigned>(std::lower_bound(mb, mb + nb, target) - mb));
-          member_cut_[t] = mb[body_cut_[t]];
+          // first body whose members' prefix weight reaches t/T of the total
+          const unsigned long target = total * t / threads_;
+          unsigned            lo = body_cut_[t - 1], hi = nb;
+          while (lo < hi)
+            {
+              const unsigned mid = lo + (hi - lo) / 2;
+              if (weight(mid) < target)
+                lo = mid + 1;
+              else
+                hi = mid;
+            }
+          body_cut_[t]   = lo;
+          member_cut_[t] = mb[lo];
         }
       if (sent_.size() < threads_ * threads_)
         sent_.resize(threads_ * threads_);
