@@ -55,12 +55,13 @@ function(rockfill_use_dealii target)
   target_link_libraries(${target} PUBLIC ${DEAL_II_TARGET_RELEASE})
 endfunction()
 
-execute_process(COMMAND git describe --always --dirty --tags
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE ROCKFILL_GIT
-  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT ROCKFILL_GIT)
-  set(ROCKFILL_GIT "unknown")
-endif()
+# build/rockfill_git.h: the commit of the sources, refreshed at every build
+add_custom_target(rockfill_git_version ALL
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR}
+          -DOUT=${CMAKE_BINARY_DIR}/rockfill_git.h
+          -P ${CMAKE_SOURCE_DIR}/scripts/git_version.cmake
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/rockfill_git.h
+  COMMENT "git version")
 
 add_subdirectory(dem)
 add_subdirectory(fem)

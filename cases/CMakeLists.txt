@@ -28,8 +28,10 @@ target_include_directories(rockfill_cases PUBLIC ${CMAKE_SOURCE_DIR})
 # creates FE bodies or initialises MPI/PETSc
 target_link_libraries(rockfill_cases PUBLIC rockfill_dem rockfill_coupling)
 rockfill_use_dealii(rockfill_cases)
-target_compile_definitions(rockfill_cases PRIVATE
-  ROCKFILL_VERSION="${PROJECT_VERSION}" ROCKFILL_GIT="${ROCKFILL_GIT}")
+target_compile_definitions(rockfill_cases PRIVATE ROCKFILL_VERSION="${PROJECT_VERSION}")
+# ROCKFILL_GIT from build/rockfill_git.h (scripts/git_version.cmake)
+target_include_directories(rockfill_cases PRIVATE ${CMAKE_BINARY_DIR})
+add_dependencies(rockfill_cases rockfill_git_version)
 
 add_executable(rockfill main.cc)
 target_link_libraries(rockfill PRIVATE rockfill_cases)

@@ -26,9 +26,7 @@
 #ifndef ROCKFILL_VERSION
 #  define ROCKFILL_VERSION "unknown"
 #endif
-#ifndef ROCKFILL_GIT
-#  define ROCKFILL_GIT "unknown"
-#endif
+#include "rockfill_git.h" // ROCKFILL_GIT (build/, scripts/git_version.cmake)
 
 namespace rockfill::cases
 {
