@@ -97,14 +97,26 @@ namespace rockfill::cases
                       "clumps rattle against their neighbours like impact "
                       "oscillators, which local damping hardly damps (measured: "
                       "unbalanced forces 100 times a clump's weight after 0.2 s)");
-    prm.declare_entry("preparation density scaling", "100", Patterns::Double(1.0, 1e8),
+    prm.declare_entry("preparation density scaling", "1", Patterns::Double(1.0, 1e8),
                       "Inertial masses are this many times the real ones while "
                       "the grains are cycled at the preparation stress (density "
-                      "scaling for a quasi-static preparation: the time step "
-                      "grows by its square root; gravity keeps the real masses, "
-                      "so settling under gravity takes sqrt(factor) times "
-                      "longer: the exo-disk stages, which settle, are not "
-                      "scaled). The test uses loading/density scaling");
+                      "scaling: the time step grows by its square root; gravity "
+                      "keeps the real masses). 1 = none, the default: the "
+                      "grain cycling is not quasi-static. The dropped grains "
+                      "settle under gravity, which with scaled masses takes "
+                      "sqrt(factor) times longer, and a platen at the "
+                      "preparation speed v drives a stress wave rho c v that "
+                      "grows by sqrt(factor) (c = sqrt(M/rho), M the "
+                      "constrained modulus; loading/density scaling has the "
+                      "same argument). Measured on cases/oedometer_small.prm, "
+                      "seeds 7-9, first stage to 100 kPa: at 100 the cycling "
+                      "ends at its maximum duration with a grain coordination "
+                      "of 1.7-2.4 and the bottom platen at 2-4 times the top "
+                      "one's stress, and the test's first stage then "
+                      "collapses the specimen by 1.4-3.8 % in 0.6-1.1 million "
+                      "steps; at 1, coordination 2.9-3.7 and 0.02-0.5 % in "
+                      "20 000-400 000 steps, for ten times the cycling's steps. "
+                      "The exo-disk stages are never scaled");
     prm.declare_entry("preparation platen stiffness", "5e8", Patterns::Double(1.0, 1e16),
                       "Normal stiffness of the platens during preparation (N/m)");
     prm.declare_entry("preparation lateral wall stiffness", "5e7",
