@@ -109,13 +109,13 @@ namespace rockfill::cases
                       "grows by sqrt(factor) (c = sqrt(M/rho), M the "
                       "constrained modulus; loading/density scaling has the "
                       "same argument). Measured on cases/oedometer_small.prm, "
-                      "seeds 7-9, first stage to 100 kPa: at 100 the cycling "
+                      "seeds 7-10, first stage to 100 kPa: at 100 the cycling "
                       "ends at its maximum duration with a grain coordination "
-                      "of 1.7-2.4 and the bottom platen at 2-4 times the top "
+                      "of 1.7-2.4 and the bottom platen at 0.8-4 times the top "
                       "one's stress, and the test's first stage then "
-                      "collapses the specimen by 1.4-3.8 % in 0.6-1.1 million "
-                      "steps; at 1, coordination 2.9-3.7 and 0.02-0.5 % in "
-                      "20 000-400 000 steps, for ten times the cycling's steps. "
+                      "collapses the specimen by 1.4-3.8 %; at 1, coordination "
+                      "2.9-4.1 and 0.02-0.5 %, for ten times the cycling's "
+                      "steps (README, Oedometer). "
                       "The exo-disk stages are never scaled");
     prm.declare_entry("preparation platen stiffness", "5e8", Patterns::Double(1.0, 1e16),
                       "Normal stiffness of the platens during preparation (N/m)");
