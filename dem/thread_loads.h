@@ -1,9 +1,9 @@
 // Race-free accumulation of member loads by several threads. The bodies
-// are split into T contiguous ranges of about equal member counts, and
-// thread t owns the members of range t: it adds the loads of its own
-// members straight into the members' arrays, and those of another
-// thread's members into a short list for that owner, which the owner adds
-// when it integrates its bodies. With members numbered in spatial order
+// are split into T contiguous ranges of about equal work (members plus
+// neighbour pairs), and thread t owns the members of range t: it adds the
+// loads of its own members straight into the members' arrays, and those
+// of another thread's members into a short list for that owner, which the
+// owner adds when it integrates its bodies. With members numbered in spatial order
 // (cases/specimen.cc) and the passes split along the same member ranges,
 // the lists hold only the pairs across a range boundary.
 #pragma once
@@ -21,8 +21,8 @@ namespace rockfill::dem
    *
    * begin() splits the bodies into T ranges of about equal work (members
    * and neighbour pairs; body_cut(), member_cut()); range t is owned by
-   * thread t. A pass over
-   * pairs or bonds runs its part t on thread t, which calls zero(t) first
+   * thread t. A pass over pairs or bonds runs its part t on thread t,
+   * which calls zero(t) first
    * (contact pass) and adds the load of member m directly into the
    * members' mforce/mtorque when owns(t, m), else with send(t, m, F, M)
    * into a list for m's owner. Passes on one thread (the walls) add into
@@ -218,40 +218,6 @@ namespace rockfill::dem
     for (unsigned t = 0; t < T; ++t)
       f(t, cut[t], cut[t + 1]);
 #endif
-  }
-
-  /**
-   * f(t, begin, end) for the T ranges [begin, end) of [0, n) whose
-   * boundaries are weight_begin-balanced (weights: cumulative counts,
-   * e.g. the row starts of a neighbour list; nullptr: equal ranges); range
-   * t runs on one thread, every range runs even if fewer threads come.
-   */
-  template <class F>
-  inline void
-  for_each_range(const unsigned T, const unsigned n, const unsigned *cumulative, F &&f)
-  {
-    if (T <= 1)
-      {
-        f(0u, 0u, n); // one thread: no OpenMP region at all
-        return;
-      }
-    std::vector<unsigned> cut(T + 1, n);
-    cut[0] = 0;
-    for (unsigned t = 1; t < T; ++t)
-      {
-        if (cumulative)
-          {
-            // first row whose start reaches t/T of the total weight
-            const unsigned long target =
-              static_cast<unsigned long>(cumulative[n]) * t / T;
-            cut[t] = static_cast<unsigned>(
-              std::lower_bound(cumulative, cumulative + n, target) - cumulative);
-          }
-        else
-          cut[t] = static_cast<unsigned>(static_cast<unsigned long>(n) * t / T);
-        cut[t] = std::max(cut[t], cut[t - 1]);
-      }
-    for_each_cut(T, cut.data(), f);
   }
 
   template <int dim>

@@ -183,4 +183,16 @@ TEST_CASE("threads: owner-computes accumulation of member loads by hand", "[thre
   loads.finish();
   CHECK(loads.threads() == 1);
   CHECK(loads.owns(0, 9)); // one thread owns everything
+
+  // balanced by members + neighbour pairs: all 10 pairs in member 0's row,
+  // so the prefix weights at the bodies' first members 0, 4, 5, ... are
+  // 0, 4 + 10, 5 + 10, ... of a total 20; the first reaching 20 / 2 = 10
+  // is body 1 (member 4)
+  std::vector<unsigned> rows(p.n_members() + 1, 10u);
+  rows[0] = 0;
+  loads.begin(p, 2, rows.data());
+  CHECK(loads.body_cut(1) == 1);
+  CHECK(loads.member_cut(1) == 4);
+  CHECK(loads.member_cut(2) == 10);
+  loads.finish();
 }
