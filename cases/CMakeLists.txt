@@ -15,9 +15,10 @@
 #   rockfill_cases      (registry, study, app)
 add_library(rockfill_cases_core STATIC
   input/dem_parameters.cc
+  input/parameter_binding.cc
   input/grain_parameters.cc
   input/scene_file.cc
-  io/json.cc
+  io/csv.cc
   io/output_folder.cc
   io/plot.cc
   io/progress.cc
@@ -26,7 +27,14 @@ add_library(rockfill_cases_core STATIC
   stats/weibull.cc
 )
 target_include_directories(rockfill_cases_core PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(rockfill_cases_core PUBLIC rockfill_dem)
+find_package(nlohmann_json 3.10 REQUIRED)
+# libcsv (Debian libcsv-dev): the CSV reader of cases/io/csv.cc
+find_library(ROCKFILL_LIBCSV NAMES csv REQUIRED)
+find_path(ROCKFILL_LIBCSV_INCLUDE csv.h REQUIRED)
+target_include_directories(rockfill_cases_core PRIVATE ${ROCKFILL_LIBCSV_INCLUDE})
+target_link_libraries(rockfill_cases_core
+  PUBLIC rockfill_dem nlohmann_json::nlohmann_json
+  PRIVATE ${ROCKFILL_LIBCSV})
 rockfill_use_dealii(rockfill_cases_core)
 
 add_library(rockfill_scenes STATIC
@@ -43,11 +51,17 @@ target_link_libraries(rockfill_scenes PUBLIC rockfill_cases_core)
 
 add_library(rockfill_cases STATIC
   app/cli.cc
+  app/loaded_scene.cc
+  app/print_parameters_command.cc
+  app/resume_command.cc
+  app/run_command.cc
+  app/run_execution.cc
   app/weibull_command.cc
   scenes/registry.cc
   study/study.cc
 )
-target_link_libraries(rockfill_cases PUBLIC rockfill_scenes)
+find_package(CLI11 REQUIRED)
+target_link_libraries(rockfill_cases PUBLIC rockfill_scenes CLI11::CLI11)
 if(ROCKFILL_WITH_COUPLING)
   # only the coupled scene creates FE bodies or initialises MPI/PETSc
   add_library(rockfill_scenes_coupled STATIC

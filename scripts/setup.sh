@@ -8,7 +8,7 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 # Everything comes from Debian 12 packages; deal.II brings PETSc (with
 # MUMPS and hypre), MPI, p4est, Trilinos, TBB and Boost.
 packages=(cmake g++ make git libdeal.ii-dev libeigen3-dev catch2 openmpi-bin
-          gnuplot-nox clang-format)
+          gnuplot-nox clang-format nlohmann-json3-dev libcli11-dev libcsv-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" \

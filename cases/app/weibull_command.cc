@@ -1,5 +1,6 @@
 // The weibull command: strengths from CSV, statistics to JSON and a plot.
 #include <cases/app/weibull_command.h>
+#include <cases/io/csv.h>
 
 #include <cases/input/input_error.h>
 #include <cases/io/json.h>
@@ -15,91 +16,38 @@
 
 namespace rockfill::cases
 {
-  namespace
-  {
-    std::vector<std::string>
-    split_csv(const std::string &line)
-    {
-      std::vector<std::string> out;
-      std::stringstream        s(line);
-      std::string              cell;
-      while (std::getline(s, cell, ','))
-        {
-          const auto b = cell.find_first_not_of(" \t\r\"");
-          const auto e = cell.find_last_not_of(" \t\r\"");
-          out.push_back(b == std::string::npos ? "" :
-                                                 cell.substr(b, e - b + 1));
-        }
-      if (!line.empty() && line.back() == ',')
-        out.push_back("");
-      return out;
-    }
-  } // namespace
-
   std::vector<double>
   read_strength_column(const std::string &path, std::string &column)
   {
-    std::ifstream in(path);
-    if (!in || std::filesystem::is_directory(path))
-      throw InputError("CSV file '" + path + "' cannot be opened");
-    std::string header;
-    if (!std::getline(in, header) ||
-        header.find_first_not_of(" \t\r") == std::string::npos)
-      throw InputError("CSV file '" + path +
-                       "' is empty (a header row is expected)");
-    for (const unsigned char c : header)
-      if (c == 0 || (c < 32 && c != '\t' && c != '\r'))
-        throw InputError("CSV file '" + path + "' is not a text file");
-    const auto names = split_csv(header);
-    int        idx   = -1;
+    const CsvFile f     = read_csv(path);
+    const auto   &names = f.columns;
+    int           idx   = column.empty() ? -1 : f.column(column);
     if (column.empty())
       {
-        if (names.size() == 1)
-          idx = 0;
-        else
-          for (std::size_t k = 0; k < names.size(); ++k)
-            if (names[k] == "sigma_f_Pa")
-              idx = k;
+        idx = names.size() == 1 ? 0 : f.column("sigma_f_Pa");
         if (idx < 0)
           throw InputError(
             "CSV file '" + path + "' has " + std::to_string(names.size()) +
             " columns and none named sigma_f_Pa; choose one with "
             "--column NAME");
       }
-    else
+    else if (idx < 0)
       {
-        for (std::size_t k = 0; k < names.size(); ++k)
-          if (names[k] == column)
-            idx = k;
-        if (idx < 0)
-          {
-            std::string all;
-            for (const auto &n : names)
-              all += (all.empty() ? "" : ", ") + n;
-            throw InputError("CSV file '" + path + "' has no column '" +
-                             column + "' (columns: " + all + ")");
-          }
+        std::string all;
+        for (const auto &n : names)
+          all += (all.empty() ? "" : ", ") + n;
+        throw InputError("CSV file '" + path + "' has no column '" + column +
+                         "' (columns: " + all + ")");
       }
     column = names[idx];
     std::vector<double> values;
-    std::string         line;
-    unsigned            line_no = 1;
-    while (std::getline(in, line))
+    for (std::size_t r = 0; r < f.rows.size(); ++r)
       {
-        ++line_no;
-        if (line.find_first_not_of(" \t\r") == std::string::npos)
-          continue;
-        const std::string where = path + ":" + std::to_string(line_no);
-        for (const unsigned char c : line)
-          if (c == 0 || (c < 32 && c != '\t' && c != '\r'))
-            throw InputError(where +
-                             ": the line holds control characters (not a "
-                             "text file)");
-        const auto cells = split_csv(line);
-        if (static_cast<int>(cells.size()) <= idx)
+        const std::string where = f.where(r);
+        if (static_cast<int>(f.rows[r].size()) <= idx)
           throw InputError(where + ": the row has no value in column '" +
                            column + "'");
-        const std::string &cell = cells[idx];
+        const std::string &cell = f.rows[r][idx];
         char              *end  = nullptr;
         const double       v    = std::strtod(cell.c_str(), &end);
         if (cell.empty() || *end != '\0' || !std::isfinite(v))
@@ -135,26 +83,22 @@ namespace rockfill::cases
               .string();
     OutputFolder folder(out);
     auto         fit_json = [](const WeibullFit &f) {
-      Json j = Json::object();
-      j.set("sigma0", f.sigma0);
-      j.set("sigma0_95ci", Json::array());
-      j["sigma0_95ci"].push(f.sigma0_low);
-      j["sigma0_95ci"].push(f.sigma0_high);
-      j.set("m", f.m);
-      j.set("m_95ci", Json::array());
-      j["m_95ci"].push(f.m_low);
-      j["m_95ci"].push(f.m_high);
+      Json j           = Json::object();
+      j["sigma0"]      = (f.sigma0);
+      j["sigma0_95ci"] = Json::array({f.sigma0_low, f.sigma0_high});
+      j["m"]           = (f.m);
+      j["m_95ci"]      = Json::array({f.m_low, f.m_high});
       return j;
     };
-    Json j = Json::object();
-    j.set("file", o.file);
-    j.set("column", column);
-    j.set("n", rep.n);
-    j.set("plotting_position", to_string(o.plotting));
-    j.set("regression", fit_json(rep.regression));
-    j["regression"].set("r_squared", rep.regression.r_squared);
-    j.set("maximum_likelihood", fit_json(rep.likelihood));
-    Json &ks = j["kolmogorov_smirnov"];
+    Json j                       = Json::object();
+    j["file"]                    = (o.file);
+    j["column"]                  = (column);
+    j["n"]                       = (rep.n);
+    j["plotting_position"]       = (to_string(o.plotting));
+    j["regression"]              = (fit_json(rep.regression));
+    j["regression"]["r_squared"] = rep.regression.r_squared;
+    j["maximum_likelihood"]      = (fit_json(rep.likelihood));
+    JsonNode ks                  = JsonNode(j)["kolmogorov_smirnov"];
     ks.set("against", "the regression fit");
     ks.set("D_n", rep.ks_d);
     ks.set("p_value_exact", rep.ks_p);
@@ -167,10 +111,8 @@ namespace rockfill::cases
                       rep.ks_alpha[k]);
         ks.set(key, rep.ks_critical[k]);
       }
-    folder.write("weibull.json", [&](std::ostream &s) {
-      j.write(s);
-      s << "\n";
-    });
+    folder.write("weibull.json",
+                 [&](std::ostream &s) { s << j.dump(2) << "\n"; });
 
     std::vector<double> sorted = values;
     std::sort(sorted.begin(), sorted.end());

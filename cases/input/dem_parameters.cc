@@ -1,10 +1,11 @@
 // Contact and integration parameters.
 #include <cases/input/dem_parameters.h>
+#include <cases/input/parameter_binding.h>
 
 #include <algorithm>
-#include <charconv>
 #include <limits>
 #include <set>
+#include <stdexcept>
 #include <type_traits>
 
 namespace rockfill::cases
@@ -26,27 +27,6 @@ namespace rockfill::cases
       return dem::ContactModel::of_name(name);
     }
 
-    /// A default value as a scene file would write it: the shortest text
-    /// that reads back as the same double ("1e8", "0.5", "2.92e10").
-    std::string
-    default_text(const double x)
-    {
-      char        buf[64];
-      const auto  end = std::to_chars(buf, buf + sizeof buf, x).ptr;
-      std::string s(buf, end);
-      // 1e+08 -> 1e8, 1e-05 -> 1e-5
-      const auto e = s.find('e');
-      if (e != std::string::npos)
-        {
-          std::string mant = s.substr(0, e), ex = s.substr(e + 1);
-          const bool  neg = ex[0] == '-';
-          ex              = ex.substr(ex[0] == '-' || ex[0] == '+' ? 1 : 0);
-          ex.erase(0, std::min(ex.find_first_not_of('0'), ex.size() - 1));
-          s = mant + "e" + (neg ? "-" : "") + ex;
-        }
-      return s;
-    }
-
     std::string
     with_what(std::string doc, const std::string &what)
     {
@@ -64,48 +44,52 @@ namespace rockfill::cases
     std::string allowed;
     for (const auto &n : names)
       allowed += (allowed.empty() ? "" : "|") + n;
-    prm.enter_subsection("contact");
-    prm.declare_entry("model",
-                      names.front(),
-                      Patterns::Selection(allowed),
-                      "Contact law of " + what +
-                        ": linear = PFC's linear model (normal and shear "
-                        "stiffness); hertz mindlin = Hertz normal force and "
-                        "Mindlin's no-slip shear stiffness from the shear "
-                        "modulus and Poisson's ratio, on the disk radii as "
-                        "PFC2D does (docs/physics.md §11)");
-    std::set<std::string> declared;
+    laws_.clear();
     for (const auto &n : names)
-      default_law(n).visit([&](const auto &law) {
-        std::decay_t<decltype(law)>::parameters(
-          law,
+      laws_.push_back(default_law(n));
+    model_name_ = names.front();
+    prm.enter_subsection("contact");
+    bind_parameter(
+      prm,
+      "model",
+      model_name_,
+      "Contact law of " + what +
+        ": linear = PFC's linear model (normal and shear stiffness); "
+        "hertz mindlin = Hertz normal force and Mindlin's no-slip shear "
+        "stiffness from the shear modulus and Poisson's ratio, on the disk "
+        "radii as PFC2D does (docs/physics.md §11)",
+      Patterns::Selection(allowed));
+    // every law's parameters, bound to that law's fields (laws_ is not
+    // resized again: the fields stay where the actions point); a name
+    // that several laws have is declared once and read into each
+    std::set<std::string> declared;
+    for (auto &law : laws_)
+      law.visit([&](auto &l) {
+        std::decay_t<decltype(l)>::parameters(
+          l,
           [&](const char  *name,
-              const double value,
+              double      &field,
               const char  *doc,
               const double lo,
               const double hi) {
+            const Patterns::Double pattern(lo, hi);
             if (declared.insert(name).second)
-              prm.declare_entry(name,
-                                default_text(value),
-                                Patterns::Double(lo, hi),
-                                with_what(doc, what));
+              bind_parameter(prm, name, field, with_what(doc, what), pattern);
+            else
+              also_bind_parameter(prm, name, field, pattern);
           });
       });
     prm.leave_subsection();
   }
 
-  void
-  ContactParameters::parse(ParameterHandler &prm)
+  const dem::ContactModel &
+  ContactParameters::law() const
   {
-    prm.enter_subsection("contact");
-    model = default_law(prm.get("model"));
-    model.visit([&](auto &law) {
-      std::decay_t<decltype(law)>::parameters(
-        law, [&](const char *name, double &value, auto &&...) {
-          value = prm.get_double(name);
-        });
-    });
-    prm.leave_subsection();
+    const auto names = dem::ContactModel::names();
+    for (std::size_t k = 0; k < names.size(); ++k)
+      if (names[k] == model_name_)
+        return laws_[k];
+    throw std::logic_error("contact model '" + model_name_ + "' not declared");
   }
 
   void
@@ -114,30 +98,18 @@ namespace rockfill::cases
                                  const std::string &what)
   {
     prm.enter_subsection(subsection);
-    const dem::LinearContact defaults = WallContactParameters().law;
-    dem::LinearContact::parameters(defaults,
+    dem::LinearContact::parameters(law,
                                    [&](const char  *name,
-                                       const double value,
+                                       double      &field,
                                        const char  *doc,
                                        const double lo,
                                        const double hi) {
-                                     prm.declare_entry(name,
-                                                       default_text(value),
-                                                       Patterns::Double(lo, hi),
-                                                       with_what(doc, what));
+                                     bind_parameter(prm,
+                                                    name,
+                                                    field,
+                                                    with_what(doc, what),
+                                                    Patterns::Double(lo, hi));
                                    });
-    prm.leave_subsection();
-  }
-
-  void
-  WallContactParameters::parse(ParameterHandler  &prm,
-                               const std::string &subsection)
-  {
-    prm.enter_subsection(subsection);
-    dem::LinearContact::parameters(
-      law, [&](const char *name, double &value, auto &&...) {
-        value = prm.get_double(name);
-      });
     prm.leave_subsection();
   }
 
@@ -145,50 +117,43 @@ namespace rockfill::cases
   IntegrationParameters::declare(ParameterHandler &prm)
   {
     prm.enter_subsection("integration");
-    prm.declare_entry("time step",
-                      "0",
-                      Patterns::Double(0.0, 1.0),
-                      "Time step (s). 0 = automatic: safety factor times the "
-                      "critical step from masses, inertias and contact "
-                      "stiffnesses. A step above the critical one is refused.");
-    prm.declare_entry("safety factor",
-                      "0.8",
-                      Patterns::Double(1e-3, 1.0),
-                      "Automatic time step = safety factor x critical step");
-    prm.declare_entry("local damping",
-                      "0.7",
-                      Patterns::Double(0.0, 0.99),
-                      "Cundall's local non-viscous damping coefficient alpha "
-                      "(0.7 in PFC2D scenes)");
-    prm.declare_entry("gravity",
-                      "9.81",
-                      Patterns::Double(0.0, 1e4),
-                      "Gravitational acceleration (m/s^2), pointing to -y");
-    prm.declare_entry("neighbor skin",
-                      "0",
-                      Patterns::Double(0.0, 1.0),
-                      "Verlet skin of the neighbour lists (m); 0 = 20 % of "
-                      "the mean member radius. Lists are rebuilt when a "
-                      "member moved more than half the skin.");
-    prm.declare_entry("allow supercritical time step",
-                      "false",
-                      Patterns::Bool(),
-                      "Stability tests only: use 'time step' even when it is "
-                      "above the critical one, instead of refusing it; the "
-                      "watchdog then stops the unstable run (status failed)");
-    prm.leave_subsection();
-  }
-
-  void
-  IntegrationParameters::parse(ParameterHandler &prm)
-  {
-    prm.enter_subsection("integration");
-    time_step           = prm.get_double("time step");
-    safety_factor       = prm.get_double("safety factor");
-    local_damping       = prm.get_double("local damping");
-    gravity             = prm.get_double("gravity");
-    skin                = prm.get_double("neighbor skin");
-    allow_supercritical = prm.get_bool("allow supercritical time step");
+    bind_parameter(prm,
+                   "time step",
+                   time_step,
+                   "Time step (s). 0 = automatic: safety factor times the "
+                   "critical step from masses, inertias and contact "
+                   "stiffnesses. A step above the critical one is refused.",
+                   Patterns::Double(0.0, 1.0));
+    bind_parameter(prm,
+                   "safety factor",
+                   safety_factor,
+                   "Automatic time step = safety factor x critical step",
+                   Patterns::Double(1e-3, 1.0));
+    bind_parameter(prm,
+                   "local damping",
+                   local_damping,
+                   "Cundall's local non-viscous damping coefficient alpha "
+                   "(0.7 in PFC2D scenes)",
+                   Patterns::Double(0.0, 0.99));
+    bind_parameter(prm,
+                   "gravity",
+                   gravity,
+                   "Gravitational acceleration (m/s^2), pointing to -y",
+                   Patterns::Double(0.0, 1e4));
+    bind_parameter(prm,
+                   "neighbor skin",
+                   skin,
+                   "Verlet skin of the neighbour lists (m); 0 = 20 % of "
+                   "the mean member radius. Lists are rebuilt when a "
+                   "member moved more than half the skin.",
+                   Patterns::Double(0.0, 1.0));
+    bind_parameter(prm,
+                   "allow supercritical time step",
+                   allow_supercritical,
+                   "Stability tests only: use 'time step' even when it is "
+                   "above the critical one, instead of refusing it; the "
+                   "watchdog then stops the unstable run (status failed)",
+                   Patterns::Bool());
     prm.leave_subsection();
   }
 

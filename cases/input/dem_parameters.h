@@ -8,6 +8,7 @@
 #include <deal.II/base/parameter_handler.h>
 
 #include <string>
+#include <vector>
 
 namespace rockfill::cases
 {
@@ -20,20 +21,18 @@ namespace rockfill::cases
    */
   struct ContactParameters
   {
-    /// the selected law with its parameters, after parse()
-    dem::ContactModel model;
-
-    static void
+    /// Declares and binds the subsection (the struct must outlive prm).
+    void
     declare(dealii::ParameterHandler &prm,
             const std::string        &what = "member-member contacts");
-    void
-    parse(dealii::ParameterHandler &prm);
 
+    /// The selected law with its parameters (after the parameters are set).
     const dem::ContactModel &
-    law() const
-    {
-      return model;
-    }
+    law() const;
+
+  private:
+    std::string                    model_name_;
+    std::vector<dem::ContactModel> laws_; ///< one per registered law
   };
 
   /**
@@ -45,12 +44,11 @@ namespace rockfill::cases
   {
     dem::LinearContact law{1e8, 1e8, 0.5, 0.0, 0.0};
 
-    static void
+    /// Declares and binds the subsection (the struct must outlive prm).
+    void
     declare(dealii::ParameterHandler &prm,
             const std::string        &subsection,
             const std::string        &what);
-    void
-    parse(dealii::ParameterHandler &prm, const std::string &subsection);
   };
 
   /**
@@ -65,10 +63,9 @@ namespace rockfill::cases
     double skin                = 0.0;   ///< m; 0 = automatic
     bool   allow_supercritical = false; ///< stability tests only
 
-    static void
-    declare(dealii::ParameterHandler &prm);
+    /// Declares and binds the subsection (the struct must outlive prm).
     void
-    parse(dealii::ParameterHandler &prm);
+    declare(dealii::ParameterHandler &prm);
 
     /// The settings of the simulation (2D, gravity along -y).
     dem::SimulationSettings<2>

@@ -1,5 +1,6 @@
 // Grain and bond parameters.
 #include <cases/input/grain_parameters.h>
+#include <cases/input/parameter_binding.h>
 
 #include <cases/input/input_error.h>
 
@@ -14,95 +15,95 @@ namespace rockfill::cases
   GrainSceneParameters::declare(ParameterHandler &prm)
   {
     prm.enter_subsection("grains");
-    prm.declare_entry("enabled",
-                      "false",
-                      Patterns::Bool(),
-                      "true: every disk of the packing is an exo-disk that "
-                      "becomes a crushable grain (bonded clumps of member "
-                      "disks); false: plain disks, no bond arrays at all");
-    prm.declare_entry("track fragments",
-                      "true",
-                      Patterns::Bool(),
-                      "Track fragments (groups of clumps still bonded) and "
-                      "write their count and the PSD; false: no tracking");
-    prm.declare_entry("member radius ratio",
-                      "0.2",
-                      Patterns::Double(0.01, 1.0),
-                      "Member disk radius / exo-disk radius (hexagonal close "
-                      "packing inside the exo-disk; 0.2 gives 19 members)");
-    prm.declare_entry("clump size",
-                      "0.010",
-                      Patterns::Double(1e-6, 10.0),
-                      "Target clump size (m); clumps grow while a member "
-                      "brings them closer to it");
-    prm.declare_entry("clump size tolerance",
-                      "0.0002",
-                      Patterns::Double(0.0, 10.0),
-                      "Tolerance on the clump size (m), reported per run");
-    prm.declare_entry("clump size measure",
-                      "equivalent diameter",
-                      Patterns::Selection("equivalent diameter|extent"),
-                      "equivalent diameter: 2 sqrt(sum r^2); extent: largest "
-                      "distance between outer member edges");
-    prm.declare_entry("bond radius multiplier",
-                      "0.5",
-                      Patterns::Double(1e-3, 10.0),
-                      "lambda: bond radius = lambda min(r_a, r_b)");
-    prm.declare_entry("bond stiffness unit",
-                      "per bond",
-                      Patterns::Selection("per bond|per area"),
-                      "per bond: stiffness in N/m for the whole bond (the "
-                      "paper's values); per area: N/m^3");
-    prm.declare_entry("bond normal stiffness",
-                      "0.95e8",
-                      Patterns::Double(0.0, 1e20),
-                      "Bond normal stiffness (N/m per bond or N/m^3)");
-    prm.declare_entry("bond shear stiffness",
-                      "0.95e8",
-                      Patterns::Double(0.0, 1e20),
-                      "Bond shear stiffness (N/m per bond or N/m^3)");
-    prm.declare_entry("bond tensile strength",
-                      "1e6",
-                      Patterns::Double(1e-12, 1e15),
-                      "Bond tensile (normal) strength sigma_c (Pa)");
-    prm.declare_entry("bond shear strength",
-                      "1e6",
-                      Patterns::Double(1e-12, 1e15),
-                      "Bond shear strength tau_c (Pa)");
-    prm.declare_entry("strength distribution",
-                      "constant",
-                      Patterns::Selection("constant|normal|weibull"),
-                      "Bond strengths: constant; normal (mean = strength, "
-                      "std = spread x mean, redrawn if <= 0); weibull (scale "
-                      "= strength, modulus = spread). Drawn per bond, one "
-                      "factor for both strengths, from the scene seed");
-    prm.declare_entry("strength spread",
-                      "0",
-                      Patterns::Double(0.0, 1e3),
-                      "normal: coefficient of variation; weibull: modulus");
+    bind_parameter(prm,
+                   "enabled",
+                   enabled,
+                   "true: every disk of the packing is an exo-disk that "
+                   "becomes a crushable grain (bonded clumps of member "
+                   "disks); false: plain disks, no bond arrays at all",
+                   Patterns::Bool());
+    bind_parameter(prm,
+                   "track fragments",
+                   track_fragments,
+                   "Track fragments (groups of clumps still bonded) and "
+                   "write their count and the PSD; false: no tracking",
+                   Patterns::Bool());
+    bind_parameter(prm,
+                   "member radius ratio",
+                   builder.member_ratio,
+                   "Member disk radius / exo-disk radius (hexagonal close "
+                   "packing inside the exo-disk; 0.2 gives 19 members)",
+                   Patterns::Double(0.01, 1.0));
+    bind_parameter(prm,
+                   "clump size",
+                   builder.clump_size,
+                   "Target clump size (m); clumps grow while a member "
+                   "brings them closer to it",
+                   Patterns::Double(1e-6, 10.0));
+    bind_parameter(prm,
+                   "clump size tolerance",
+                   builder.clump_tolerance,
+                   "Tolerance on the clump size (m), reported per run",
+                   Patterns::Double(0.0, 10.0));
+    bind_parameter(
+      prm,
+      "clump size measure",
+      size_measure,
+      "equivalent diameter: 2 sqrt(sum r^2); extent: largest distance "
+      "between outer member edges",
+      Patterns::Selection("equivalent diameter|extent"));
+    bind_parameter(prm,
+                   "bond radius multiplier",
+                   radius_multiplier,
+                   "lambda: bond radius = lambda min(r_a, r_b)",
+                   Patterns::Double(1e-3, 10.0));
+    bind_parameter(prm,
+                   "bond stiffness unit",
+                   stiffness_unit,
+                   "per bond: stiffness in N/m for the whole bond (the "
+                   "paper's values); per area: N/m^3",
+                   Patterns::Selection("per bond|per area"));
+    bind_parameter(prm,
+                   "bond normal stiffness",
+                   normal_stiffness,
+                   "Bond normal stiffness (N/m per bond or N/m^3)",
+                   Patterns::Double(0.0, 1e20));
+    bind_parameter(prm,
+                   "bond shear stiffness",
+                   shear_stiffness,
+                   "Bond shear stiffness (N/m per bond or N/m^3)",
+                   Patterns::Double(0.0, 1e20));
+    bind_parameter(prm,
+                   "bond tensile strength",
+                   tensile_strength,
+                   "Bond tensile (normal) strength sigma_c (Pa)",
+                   Patterns::Double(1e-12, 1e15));
+    bind_parameter(prm,
+                   "bond shear strength",
+                   shear_strength,
+                   "Bond shear strength tau_c (Pa)",
+                   Patterns::Double(1e-12, 1e15));
+    bind_parameter(prm,
+                   "strength distribution",
+                   distribution,
+                   "Bond strengths: constant; normal (mean = strength, "
+                   "std = spread x mean, redrawn if <= 0); weibull (scale "
+                   "= strength, modulus = spread). Drawn per bond, one "
+                   "factor for both strengths, from the scene seed",
+                   Patterns::Selection("constant|normal|weibull"));
+    bind_parameter(prm,
+                   "strength spread",
+                   spread,
+                   "normal: coefficient of variation; weibull: modulus",
+                   Patterns::Double(0.0, 1e3));
     prm.leave_subsection();
   }
 
   void
-  GrainSceneParameters::parse(ParameterHandler &prm, const bool always_enabled)
+  GrainSceneParameters::check(const bool always_enabled)
   {
-    prm.enter_subsection("grains");
-    enabled                 = prm.get_bool("enabled");
-    track_fragments         = prm.get_bool("track fragments");
-    builder.member_ratio    = prm.get_double("member radius ratio");
-    builder.clump_size      = prm.get_double("clump size");
-    builder.clump_tolerance = prm.get_double("clump size tolerance");
-    builder.size_measure =
-      dem::clump_size_from_string(prm.get("clump size measure"));
-    radius_multiplier = prm.get_double("bond radius multiplier");
-    stiffness_unit    = prm.get("bond stiffness unit");
-    normal_stiffness  = prm.get_double("bond normal stiffness");
-    shear_stiffness   = prm.get_double("bond shear stiffness");
-    tensile_strength  = prm.get_double("bond tensile strength");
-    shear_strength    = prm.get_double("bond shear strength");
-    distribution      = prm.get("strength distribution");
-    spread            = prm.get_double("strength spread");
-    prm.leave_subsection();
+    builder.size_measure = dem::clump_size_from_string(size_measure);
+
     if (always_enabled)
       enabled = true;
     ErrorList errors;

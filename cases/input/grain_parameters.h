@@ -35,13 +35,17 @@ namespace rockfill::cases
     double               shear_strength    = 1e6;
     std::string          distribution      = "constant";
     double               spread            = 0.0;
+    std::string          size_measure      = "equivalent diameter";
 
-    static void
-    declare(dealii::ParameterHandler &prm);
-    /// Reads the subsection; `always_enabled` (scenes whose grains are
-    /// always crushable) sets `enabled` before the cross-checks.
+    /// Declares and binds subsection `grains` (the struct must outlive
+    /// prm).
     void
-    parse(dealii::ParameterHandler &prm, bool always_enabled = false);
+    declare(dealii::ParameterHandler &prm);
+    /// After the values are set: derived values and cross-checks
+    /// (InputError); `always_enabled` (scenes whose grains are always
+    /// crushable) sets `enabled` first.
+    void
+    check(bool always_enabled = false);
 
     /// Bond properties for a bond of radius R (stiffness per area).
     dem::BondProperties

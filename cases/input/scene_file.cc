@@ -2,8 +2,7 @@
 // parameters with one line per error.
 #include <cases/input/scene_file.h>
 
-#include <boost/property_tree/json_parser.hpp>
-#include <boost/property_tree/ptree.hpp>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cctype>
@@ -230,6 +229,14 @@ namespace rockfill::cases
 
   namespace
   {
+    /// An entry of deal.II's JSON description (a subsection otherwise).
+    bool
+    is_entry(const nlohmann::ordered_json &node)
+    {
+      return node.is_object() && node.contains("pattern_description") &&
+             node.contains("value");
+    }
+
     /// Declared entries (path -> pattern description) and subsections,
     /// read from the parameter handler's own JSON description.
     struct Declared
@@ -241,19 +248,17 @@ namespace rockfill::cases
       {
         std::stringstream json;
         prm.print_parameters(json, dealii::ParameterHandler::JSON);
-        boost::property_tree::ptree tree;
-        boost::property_tree::read_json(json, tree);
-        walk(tree, "");
+        walk(nlohmann::ordered_json::parse(json), "");
       }
 
       void
-      walk(const boost::property_tree::ptree &node, const std::string &prefix)
+      walk(const nlohmann::ordered_json &node, const std::string &prefix)
       {
-        for (const auto &[key, child] : node)
+        for (const auto &[key, child] : node.items())
           {
             const std::string p = prefix.empty() ? key : prefix + "/" + key;
-            if (child.count("pattern_description") && child.count("value"))
-              entries[p] = child.get<std::string>("pattern_description");
+            if (is_entry(child))
+              entries[p] = child["pattern_description"].get<std::string>();
             else
               {
                 subsections[p] = true;
@@ -337,21 +342,20 @@ namespace rockfill::cases
     }
 
     void
-    print_node(std::ostream                      &out,
-               const boost::property_tree::ptree &node,
-               const std::string                 &indent)
+    print_node(std::ostream                 &out,
+               const nlohmann::ordered_json &node,
+               const std::string            &indent)
     {
-      for (const auto &[key, child] : node)
+      for (const auto &[key, child] : node.items())
         {
-          if (child.count("pattern_description") && child.count("value"))
+          if (is_entry(child))
             {
-              comment(out, indent, child.get<std::string>("documentation"));
-              out << indent
-                  << "#   default: " << child.get<std::string>("default_value")
-                  << "   allowed: "
-                  << child.get<std::string>("pattern_description") << "\n"
+              comment(out, indent, child["documentation"].get<std::string>());
+              out << indent << "#   default: "
+                  << child["default_value"].get<std::string>() << "   allowed: "
+                  << child["pattern_description"].get<std::string>() << "\n"
                   << indent << "set " << key << " = "
-                  << child.get<std::string>("value") << "\n\n";
+                  << child["value"].get<std::string>() << "\n\n";
             }
           else
             {
@@ -372,9 +376,7 @@ namespace rockfill::cases
                          static_cast<dealii::ParameterHandler::OutputStyle>(
                            dealii::ParameterHandler::JSON |
                            dealii::ParameterHandler::KeepDeclarationOrder));
-    boost::property_tree::ptree tree;
-    boost::property_tree::read_json(json, tree);
-    print_node(out, tree, "");
+    print_node(out, nlohmann::ordered_json::parse(json), "");
   }
 
   std::string

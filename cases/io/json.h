@@ -1,116 +1,94 @@
-// A small JSON value for summary.json: objects keep insertion order,
-// non-finite numbers are written as null.
+// JSON for summary.json and the study outputs: nlohmann-json's ordered
+// document (keys keep their insertion order, non-finite numbers are written
+// as null), and a node handle that stays valid while the document grows.
 #pragma once
 
-#include <deque>
-#include <memory>
-#include <ostream>
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
 #include <string>
-#include <utility>
-#include <variant>
 #include <vector>
 
 namespace rockfill::cases
 {
-  class Json
+  /// A JSON value whose object keys keep their insertion order.
+  using Json = nlohmann::ordered_json;
+
+  /**
+   * @brief A place in a JSON document, named by its path from the root.
+   *
+   * Every operation finds the place again from the root, so a node stays
+   * valid while the document grows (a reference into an ordered object
+   * would not: its members live in a vector, and adding a key may move
+   * them). Missing objects on the way are created.
+   */
+  class JsonNode
   {
   public:
-    // deques: adding a key or an element never moves the others, so a
-    // reference taken with operator[] stays valid while its parent grows
-    // (with vectors a scene's `Json &x = summary["x"]` dangled as soon as
-    // another key was added: AddressSanitizer, heap-use-after-free)
-    using Object = std::deque<std::pair<std::string, Json>>;
-    using Array  = std::deque<Json>;
-
-    Json() = default; ///< null
-    Json(double v)
-        : value_(v)
+    explicit JsonNode(Json &root)
+        : root_(&root)
     {
     }
-    Json(int v)
-        : value_(static_cast<double>(v))
-    {
-    }
-    Json(unsigned v)
-        : value_(static_cast<double>(v))
-    {
-    }
-    Json(long v)
-        : value_(static_cast<double>(v))
-    {
-    }
-    Json(unsigned long v)
-        : value_(static_cast<double>(v))
-    {
-    }
-    Json(bool v)
-        : value_(v)
-    {
-    }
-    Json(const char *v)
-        : value_(std::string(v))
-    {
-    }
-    Json(std::string v)
-        : value_(std::move(v))
+    JsonNode(Json &root, Json::json_pointer path)
+        : root_(&root)
+        , path_(std::move(path))
     {
     }
 
-    static Json
-    object()
+    /// The member `key` of the object here.
+    JsonNode
+    operator[](const std::string &key) const
     {
-      Json j;
-      j.value_ = Object{};
-      return j;
+      return JsonNode(*root_, path_ / key);
     }
 
-    static Json
-    array()
+    /// Sets (or replaces) the member `key`; returns its node.
+    JsonNode
+    set(const std::string &key, Json value) const
     {
-      Json j;
-      j.value_ = Array{};
-      return j;
+      get()[key] = std::move(value);
+      return (*this)[key];
     }
 
-    /// Already serialised JSON text inserted as is (e.g. the parameters).
-    static Json
-    raw(std::string text)
-    {
-      Json j;
-      j.value_ = Raw{std::move(text)};
-      return j;
-    }
-
-    /// Sets (or replaces) a member of an object; returns the member.
-    Json &
-    set(const std::string &key, Json v);
-
-    /// Member of an object, created as null if missing.
-    Json &
-    operator[](const std::string &key);
-
-    /// Appends to an array.
-    Json &
-    push(Json v);
-
+    /// Replaces the value here.
     void
-    write(std::ostream &out, int indent = 0) const;
+    assign(Json value) const
+    {
+      get() = std::move(value);
+    }
 
-    /// Boost.Serialization (run checkpoints, cases/run/checkpointing.cc).
-    template <class Archive>
-    void
-    serialize(Archive &ar, unsigned int version);
+    /// Appends to the array here (made an array if null); returns the new
+    /// element's node.
+    JsonNode
+    push(Json value) const
+    {
+      Json &a = get();
+      a.push_back(std::move(value));
+      return JsonNode(*root_, path_ / (a.size() - 1));
+    }
+
+    /// The value now (the reference is valid until the document grows).
+    Json &
+    get() const
+    {
+      return (*root_)[path_];
+    }
 
   private:
-    struct Raw
-    {
-      std::string text;
-    };
-    std::variant<std::monostate, bool, double, std::string, Object, Array, Raw>
-      value_;
+    Json              *root_;
+    Json::json_pointer path_;
   };
 
-  /// JSON string literal with escapes.
-  std::string
-  json_quote(const std::string &s);
+  /// The document as CBOR (exact doubles; run checkpoints).
+  inline std::vector<std::uint8_t>
+  to_bytes(const Json &j)
+  {
+    return Json::to_cbor(j);
+  }
+
+  inline Json
+  from_bytes(const std::vector<std::uint8_t> &bytes)
+  {
+    return Json::from_cbor(bytes);
+  }
 } // namespace rockfill::cases

@@ -2,12 +2,10 @@
 #include <cases/io/output_folder.h>
 
 #include <cases/input/input_error.h>
-#include <cases/run/checkpointing.h>
 
 #include <dem/io/vtk_writer.h>
 
-#include <boost/property_tree/json_parser.hpp>
-#include <boost/property_tree/ptree.hpp>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -56,10 +54,11 @@ namespace rockfill::cases
     std::string name, type;
     try
       {
-        boost::property_tree::ptree tree;
-        boost::property_tree::read_json(summary.string(), tree);
-        name = tree.get<std::string>("scene.name", "");
-        type = tree.get<std::string>("scene.type", "");
+        std::ifstream        in(summary);
+        const nlohmann::json tree = nlohmann::json::parse(in);
+        const auto scene = tree.value("scene", nlohmann::json::object());
+        name             = scene.value("name", std::string());
+        type             = scene.value("type", std::string());
       }
     catch (const std::exception &)
       {
@@ -119,7 +118,8 @@ namespace rockfill::cases
       if (!out)
         throw std::runtime_error("error while writing '" + tmp_path + "'");
     }
-    Checkpointing::output_written(name); // a test's stop point, if set
+    if (before_rename)
+      before_rename(name); // a test's stop point (cases/run/run_hooks.h)
     std::error_code ec;
     std::filesystem::rename(tmp_path, final_path, ec);
     if (ec)
@@ -135,31 +135,6 @@ namespace rockfill::cases
       if (w == name)
         return;
     written_.push_back(name);
-  }
-
-  void
-  CsvTable::add_row(std::vector<double> row)
-  {
-    if (row.size() != columns_.size())
-      throw std::logic_error("CSV row has the wrong number of columns");
-    rows_.push_back(std::move(row));
-  }
-
-  void
-  CsvTable::write(std::ostream &out) const
-  {
-    for (std::size_t c = 0; c < columns_.size(); ++c)
-      out << columns_[c] << (c + 1 < columns_.size() ? "," : "\n");
-    char buf[32];
-    for (const auto &row : rows_)
-      for (std::size_t c = 0; c < row.size(); ++c)
-        {
-          if (std::isfinite(row[c]))
-            std::snprintf(buf, sizeof buf, "%.10g", row[c]);
-          else
-            std::snprintf(buf, sizeof buf, "nan");
-          out << buf << (c + 1 < row.size() ? "," : "\n");
-        }
   }
 
   void

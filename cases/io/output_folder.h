@@ -1,5 +1,5 @@
-// The run's output folder: atomic file writes, CSV tables and ParaView
-// snapshot series (the output contract of DESIGN.md).
+// The run's output folder: atomic file writes and ParaView snapshot
+// series (the output contract: docs/outputs.md).
 #pragma once
 
 #include <functional>
@@ -59,6 +59,10 @@ namespace rockfill::cases
     void
     add_written(const std::string &name);
 
+    /// Called with a file's name when it is complete under its temporary
+    /// name, before the rename (injected; empty in production).
+    std::function<void(const std::string &name)> before_rename;
+
     /// Files written so far (names relative to the folder), in order.
     const std::vector<std::string> &
     written() const
@@ -70,44 +74,6 @@ namespace rockfill::cases
     std::string              path_;
     bool                     enabled_;
     std::vector<std::string> written_;
-  };
-
-  /// A table of numbers with a header row of names (units in the names).
-  class CsvTable
-  {
-  public:
-    explicit CsvTable(std::vector<std::string> columns)
-        : columns_(std::move(columns))
-    {
-    }
-
-    void
-    add_row(std::vector<double> row);
-
-    std::size_t
-    n_rows() const
-    {
-      return rows_.size();
-    }
-
-    const std::vector<std::string> &
-    columns() const
-    {
-      return columns_;
-    }
-
-    const std::vector<std::vector<double>> &
-    rows() const
-    {
-      return rows_;
-    }
-
-    void
-    write(std::ostream &out) const;
-
-  private:
-    std::vector<std::string>         columns_;
-    std::vector<std::vector<double>> rows_;
   };
 
   /**

@@ -43,10 +43,7 @@ namespace rockfill::cases
       , start_(Clock::now())
       , last_print_(start_)
   {
-    // in a log (not a terminal) a line every 10 s, or every
-    // ROCKFILL_PROGRESS_INTERVAL seconds
-    if (const char *v = std::getenv("ROCKFILL_PROGRESS_INTERVAL"))
-      log_interval_ = std::max(0.05, std::atof(v));
+    // in a log (not a terminal) a line every log_interval_ (10 s)
   }
 
   void

@@ -1,4 +1,4 @@
-// Checkpoints of a whole run: the file, the stop and periodic triggers,
+// Checkpoints of a whole run: the file, the stop and periodic checkpoints,
 // the stage cursor of a resumed run.
 #include <cases/run/checkpointing.h>
 
@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <csignal>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -27,64 +28,6 @@
 namespace rockfill::cases
 {
   // ---- serialisation of the CLI-level parts ------------------------------
-  template <class Archive>
-  void
-  Json::serialize(Archive &ar, const unsigned int)
-  {
-    int index = static_cast<int>(value_.index());
-    ar &index;
-    if constexpr (Archive::is_loading::value)
-      switch (index)
-        {
-          case 0:
-            value_ = std::monostate{};
-            break;
-          case 1:
-            value_ = false;
-            break;
-          case 2:
-            value_ = 0.0;
-            break;
-          case 3:
-            value_ = std::string();
-            break;
-          case 4:
-            value_ = Object{};
-            break;
-          case 5:
-            value_ = Array{};
-            break;
-          case 6:
-            value_ = Raw{};
-            break;
-          default:
-            throw std::runtime_error("damaged checkpoint: bad JSON value");
-        }
-    switch (index)
-      {
-        case 1:
-          ar &std::get<bool>(value_);
-          break;
-        case 2:
-          ar &std::get<double>(value_);
-          break;
-        case 3:
-          ar &std::get<std::string>(value_);
-          break;
-        case 4:
-          ar &std::get<Object>(value_);
-          break;
-        case 5:
-          ar &std::get<Array>(value_);
-          break;
-        case 6:
-          ar &std::get<Raw>(value_).text;
-          break;
-        default:
-          break;
-      }
-  }
-
   template <class Archive>
   void
   serialize(Archive &ar, Assignment &a, const unsigned int)
@@ -109,23 +52,10 @@ namespace rockfill::cases
 
   namespace
   {
-    const std::string  magic   = "rockfill-run-checkpoint";
-    constexpr unsigned version = 1;
-
-    Checkpointing *active_instance = nullptr;
+    const std::string magic = "rockfill-run-checkpoint";
+    /// 2: summary.json as CBOR (nlohmann-json), the DEM layout 2
+    constexpr unsigned version = 2;
   } // namespace
-
-  Checkpointing *
-  Checkpointing::active()
-  {
-    return active_instance;
-  }
-
-  void
-  set_active_checkpointing(Checkpointing *c)
-  {
-    active_instance = c;
-  }
 
   Checkpointing::Checkpointing(std::string path,
                                RunRecord   record,
@@ -135,25 +65,6 @@ namespace rockfill::cases
       , summary_(summary)
       , last_(std::chrono::steady_clock::now())
   {
-    if (const char *t = std::getenv("ROCKFILL_TEST_SIGTERM"))
-      {
-        const std::string s = t;
-        if (s.rfind("poll:", 0) == 0)
-          trigger_poll_ = std::strtoul(s.c_str() + 5, nullptr, 10);
-        else if (s.rfind("held:", 0) == 0)
-          {
-            trigger_poll_ = std::strtoul(s.c_str() + 5, nullptr, 10);
-            trigger_held_ = true;
-          }
-        else if (s.rfind("output:", 0) == 0)
-          trigger_output_ = s.substr(7);
-      }
-  }
-
-  Checkpointing::~Checkpointing()
-  {
-    if (active_instance == this)
-      active_instance = nullptr;
   }
 
   void
@@ -213,26 +124,6 @@ namespace rockfill::cases
   }
 
   void
-  Checkpointing::test_trigger()
-  {
-    if (trigger_poll_ == 0 || n_polls_ < trigger_poll_)
-      return;
-    if (!trigger_held_)
-      {
-        if (n_polls_ == trigger_poll_)
-          std::raise(SIGTERM);
-        return;
-      }
-    // the first poll from trigger_poll_ on with the stage's control flag
-    // set (servo and hold: the platens held)
-    if (!flags_.empty() && *flags_.front())
-      {
-        trigger_poll_ = 0;
-        std::raise(SIGTERM);
-      }
-  }
-
-  void
   Checkpointing::check_stop(const dem::Simulation<2> *sim,
                             const unsigned long       steps)
   {
@@ -253,7 +144,8 @@ namespace rockfill::cases
   Checkpointing::poll(const dem::Simulation<2> &sim, const unsigned long steps)
   {
     ++n_polls_;
-    test_trigger();
+    if (hooks.after_poll)
+      hooks.after_poll(n_polls_, !flags_.empty() && *flags_.front());
     check_stop(&sim, steps);
     if (record_.every_s > 0 && writer &&
         std::chrono::duration<double>(std::chrono::steady_clock::now() - last_)
@@ -265,17 +157,6 @@ namespace rockfill::cases
   Checkpointing::poll()
   {
     check_stop(nullptr, 0);
-  }
-
-  void
-  Checkpointing::output_written(const std::string &name)
-  {
-    Checkpointing *c = active_instance;
-    if (c && !c->trigger_output_.empty() && name == c->trigger_output_)
-      {
-        c->trigger_output_.clear();
-        std::raise(SIGTERM);
-      }
   }
 
   void
@@ -306,7 +187,8 @@ namespace rockfill::cases
       out << magic << ' ' << version << '\n';
       {
         boost::archive::binary_oarchive ar(out);
-        ar << record_ << summary_ << cursor << scene_state;
+        const std::vector<std::uint8_t> bytes = to_bytes(summary_);
+        ar << record_ << bytes << cursor << scene_state;
       }
       out.flush();
       if (!out)
@@ -348,7 +230,9 @@ namespace rockfill::cases
     try
       {
         boost::archive::binary_iarchive ar(in);
-        ar >> record >> summary >> cursor >> scene_state;
+        std::vector<std::uint8_t>       bytes;
+        ar >> record >> bytes >> cursor >> scene_state;
+        summary = from_bytes(bytes);
       }
     catch (const boost::archive::archive_exception &e)
       {

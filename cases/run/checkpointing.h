@@ -5,6 +5,7 @@
 
 #include <cases/input/scene_file.h>
 #include <cases/io/json.h>
+#include <cases/run/run_hooks.h>
 
 #include <dem/solver/simulation.h>
 
@@ -59,25 +60,14 @@ namespace rockfill::cases
    * binary archive of the RunRecord, the summary.json tree, the stage
    * cursor and the scene's own state (scene_state()).
    *
-   * Test-only (never documented to users): the environment variable
-   * ROCKFILL_TEST_SIGTERM = "poll:N" raises SIGTERM at the N-th poll,
-   * "held:N" at the first poll from the N-th on in a stage whose first
-   * control flag is set (servo and hold: platens held), "output:NAME"
-   * inside the writing of output file NAME; the signal then takes the
-   * ordinary way through the handler.
+   * `hooks` (empty in production) are called at every poll: the tests'
+   * stop points (cases/run/run_hooks.h).
    */
   class Checkpointing
   {
   public:
     /// `path`: the checkpoint file (DIR/checkpoint.bin).
     Checkpointing(std::string path, RunRecord record, Json &summary);
-    ~Checkpointing();
-
-    /// The instance of the running scene (null: none); run_stage() and
-    /// OutputFolder reach it here (a process has one run, as it has one
-    /// signal handler).
-    static Checkpointing *
-    active();
 
     /// Writes the scene's state now (set by a scene that supports
     /// checkpoints; empty: not at a resumable point).
@@ -86,6 +76,8 @@ namespace rockfill::cases
     bool supported = false;
     /// Called after each checkpoint (the CLI updates summary.json).
     std::function<void()> on_written;
+    /// Injected callbacks (the tests' stop points; empty in production).
+    RunHooks hooks;
 
     RunRecord &
     record()
@@ -155,10 +147,10 @@ namespace rockfill::cases
     /// The stage ended (normally or not).
     void
     leave_stage();
-    /// After a step: stop signal, periodic checkpoint, test trigger.
+    /// After a step: stop signal, periodic checkpoint, hooks.after_poll.
     void
     poll(const dem::Simulation<2> &sim, unsigned long steps);
-    /// Outside a stage (outputs): stop signal and test trigger only.
+    /// Outside a stage (outputs): stop signal only.
     void
     poll();
     /// The flags of the next stage's control (kept and restored with it).
@@ -168,17 +160,11 @@ namespace rockfill::cases
       flags_ = std::move(flags);
     }
 
-    /// OutputFolder::write() calls it before renaming `name` into place.
-    static void
-    output_written(const std::string &name);
-
   private:
     void
     write(const dem::Simulation<2> *sim, unsigned long steps);
     void
     check_stop(const dem::Simulation<2> *sim, unsigned long steps);
-    void
-    test_trigger();
 
     std::string                           path_;
     RunRecord                             record_;
@@ -191,17 +177,11 @@ namespace rockfill::cases
     double              live_start_ = 0.0;
     std::vector<bool *> flags_;
     // a resumed run
-    bool        resuming_ = false;
-    StageCursor pending_;
-    bool        pending_active_ = false;
-    std::string scene_state_;
-    // test trigger
-    unsigned long n_polls_ = 0, trigger_poll_ = 0;
-    bool          trigger_held_ = false;
-    std::string   trigger_output_;
+    bool          resuming_ = false;
+    StageCursor   pending_;
+    bool          pending_active_ = false;
+    std::string   scene_state_;
+    unsigned long n_polls_ = 0;
   };
 
-  /// The installed instance (set by the CLI for the run's duration).
-  void
-  set_active_checkpointing(Checkpointing *c);
 } // namespace rockfill::cases

@@ -17,7 +17,7 @@ namespace rockfill::cases
                  const double                                     stol,
                  const double                                     rtol,
                  const double                                     max_duration,
-                 const bool                                       progress,
+                 const StageControl                              &control,
                  const std::function<void(dem::Simulation<2> &)> &every_step,
                  const std::function<bool(const dem::Simulation<2> &)> &wants)
   {
@@ -27,7 +27,7 @@ namespace rockfill::cases
       platens.hold(h);
     };
     // a run checkpoint keeps the flag; a resumed stage gets it back
-    if (Checkpointing *c = Checkpointing::active())
+    if (Checkpointing *c = control.checkpoints)
       c->stage_flags({&held});
     const auto out = run_stage(
       sim,
@@ -56,7 +56,7 @@ namespace rockfill::cases
         if (every_step)
           every_step(s);
       },
-      progress,
+      control,
       true,
       [&]() { return platens.status ? platens.status(held) : std::string(); });
     return PipelineStage::of(out);

@@ -3,6 +3,8 @@
 // the coupled scene, through a small interface to the platens.
 #pragma once
 
+#include <cases/run/stage_control.h>
+
 #include <cases/scenes/oedometer/specimen.h>
 
 #include <dem/solver/simulation.h>
@@ -60,7 +62,7 @@ namespace rockfill::cases
     double                                                 stress_tolerance,
     double                                                 ratio_tolerance,
     double                                                 max_duration,
-    bool                                                   progress,
+    const StageControl                                    &control,
     const std::function<void(dem::Simulation<2> &)>       &every_step   = {},
     const std::function<bool(const dem::Simulation<2> &)> &wants_record = {});
 } // namespace rockfill::cases

@@ -5,6 +5,7 @@
 #include <cases/io/json.h>
 #include <cases/io/progress.h>
 #include <cases/run/checkpointing.h>
+#include <cases/run/stage_control.h>
 #include <cases/run/stop_signals.h>
 
 #include <dem/solver/simulation.h>
@@ -35,14 +36,14 @@ namespace rockfill::cases
     Json
     to_json() const
     {
-      Json j = Json::object();
-      j.set("name", name);
-      j.set("steps", steps);
-      j.set("start_time_s", start_time);
-      j.set("end_time_s", end_time);
-      j.set("wall_clock_s", wall_seconds);
-      j.set("criterion_met", criterion_met);
-      j.set("end_reason", end_reason);
+      Json j             = Json::object();
+      j["name"]          = (name);
+      j["steps"]         = (steps);
+      j["start_time_s"]  = (start_time);
+      j["end_time_s"]    = (end_time);
+      j["wall_clock_s"]  = (wall_seconds);
+      j["criterion_met"] = (criterion_met);
+      j["end_reason"]    = (end_reason);
       return j;
     }
   };
@@ -65,7 +66,7 @@ namespace rockfill::cases
             Done                              &&done,
             WantsRecord                       &&wants_record,
             Record                            &&record,
-            const bool                          progress,
+            const StageControl                 &control,
             const bool                          may_end_early = true,
             const std::function<std::string()> &status        = {})
   {
@@ -75,7 +76,7 @@ namespace rockfill::cases
     out.start_time = sim.time();
     // a run with checkpoints: the stage is a resumable point; a resumed
     // run re-enters it here (model, steps and start time restored)
-    Checkpointing *ckpt = Checkpointing::active();
+    Checkpointing *ckpt = control.checkpoints;
     struct Leave
     {
       Checkpointing *c;
@@ -89,7 +90,8 @@ namespace rockfill::cases
       ckpt->enter_stage(name, sim, out.steps, out.start_time);
     const double t_end =
       limits.max_duration > 0 ? out.start_time + limits.max_duration : 0.0;
-    Progress   bar(name, t_end, limits.max_steps, may_end_early, progress);
+    Progress bar(
+      name, t_end, limits.max_steps, may_end_early, control.progress);
     const auto t0 = Clock::now();
     for (;;)
       {

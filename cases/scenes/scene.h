@@ -4,6 +4,7 @@
 
 #include <cases/io/json.h>
 #include <cases/io/output_folder.h>
+#include <cases/run/stage_control.h>
 
 #include <deal.II/base/parameter_handler.h>
 
@@ -34,12 +35,20 @@ namespace rockfill::cases
   struct RunContext
   {
     OutputFolder    &output;
-    Json            &summary; ///< the whole summary.json object
+    JsonNode         summary; ///< the whole summary.json object
     const SceneInfo &info;
+    Checkpointing   *checkpoints = nullptr; ///< the run's, or none
+
+    /// What the time loops need: progress lines, checkpoints.
+    StageControl
+    control() const
+    {
+      return {info.progress, checkpoints};
+    }
 
     /// summary["results"]: the key figures of the case
-    Json &
-    results()
+    JsonNode
+    results() const
     {
       return summary["results"];
     }
@@ -60,9 +69,14 @@ namespace rockfill::cases
   public:
     virtual ~Scene() = default;
 
+    /// Declares the scene's parameters, each bound to its field
+    /// (cases/input/parameter_binding.h): the scene must outlive prm.
     virtual void
-    declare_parameters(dealii::ParameterHandler &prm) const = 0;
+    declare_parameters(dealii::ParameterHandler &prm) = 0;
 
+    /// After the values are set: derived values, cross-checks (InputError
+    /// naming every problem), and the subsections of libraries that read
+    /// their own (deal.II's declare_parameters/parse_parameters).
     virtual void
     parse_parameters(dealii::ParameterHandler &prm) = 0;
 
@@ -82,7 +96,18 @@ namespace rockfill::cases
     }
   };
 
-  /// Declares the subsections every scene has: `scene` and `output`.
-  void
-  declare_common_parameters(dealii::ParameterHandler &prm);
+  /// The subsections every scene has: `scene` and `output`.
+  struct CommonParameters
+  {
+    std::string   type;      ///< scene/type
+    std::string   name;      ///< scene/name (empty: the file's name)
+    unsigned long seed = 1;  ///< scene/seed
+    std::string   directory; ///< output/directory (empty: results/<name>)
+    bool          plots    = true;
+    bool          progress = true;
+
+    /// Declares and binds them (the struct must outlive prm).
+    void
+    declare(dealii::ParameterHandler &prm);
+  };
 } // namespace rockfill::cases

@@ -4,13 +4,11 @@
 
 #include <cases/input/input_error.h>
 #include <cases/input/scene_file.h>
+#include <cases/io/csv.h>
 #include <cases/io/json.h>
 #include <cases/io/output_folder.h>
 #include <cases/io/plot.h>
 #include <cases/scenes/registry.h>
-
-#include <boost/property_tree/json_parser.hpp>
-#include <boost/property_tree/ptree.hpp>
 
 #include <fcntl.h>
 #include <spawn.h>
@@ -54,28 +52,13 @@ namespace rockfill::cases
   CsvData
   CsvData::read(const std::string &path)
   {
-    std::ifstream in(path);
-    if (!in)
-      throw std::runtime_error("cannot read " + path);
-    CsvData     d;
-    std::string line;
-    auto        split = [](const std::string &l) {
-      std::vector<std::string> out;
-      std::stringstream        s(l);
-      std::string              item;
-      while (std::getline(s, item, ','))
-        out.push_back(item);
-      return out;
-    };
-    if (!std::getline(in, line))
-      throw std::runtime_error(path + " is empty");
-    d.columns = split(line);
-    while (std::getline(in, line))
+    const CsvFile f = read_csv(path);
+    CsvData       d;
+    d.columns = f.columns;
+    for (const auto &cells : f.rows)
       {
-        if (line.empty())
-          continue;
         std::vector<double> row;
-        for (const auto &item : split(line))
+        for (const auto &item : cells)
           {
             char        *end = nullptr;
             const double x   = std::strtod(item.c_str(), &end);
@@ -558,8 +541,9 @@ namespace rockfill::cases
               const std::string type =
                 assigned_value(a, "scene/type", scene_types().front());
               auto                     scene = create_scene(type);
+              CommonParameters         common;
               dealii::ParameterHandler prm;
-              declare_common_parameters(prm);
+              common.declare(prm);
               scene->declare_parameters(prm);
               apply_assignments(prm, a);
               scene->parse_parameters(prm);
@@ -636,15 +620,39 @@ namespace rockfill::cases
 
     /// A number at a '/'-separated path of summary.json (NaN if absent).
     double
-    json_number(const boost::property_tree::ptree &tree, const std::string &key)
+    json_number(const Json &tree, const std::string &key)
     {
-      const auto v = tree.get_optional<std::string>(
-        boost::property_tree::ptree::path_type(key, '/'));
-      if (!v)
-        return std::nan("");
-      char        *end = nullptr;
-      const double x   = std::strtod(v->c_str(), &end);
-      return end != v->c_str() ? x : std::nan("");
+      const Json *node = &tree;
+      std::size_t from = 0;
+      while (node && from <= key.size())
+        {
+          const auto        to   = std::min(key.find('/', from), key.size());
+          const std::string part = key.substr(from, to - from);
+          node = node->is_object() && node->contains(part) ? &(*node)[part] :
+                                                             nullptr;
+          from = to + 1;
+        }
+      if (node && node->is_number())
+        return node->get<double>();
+      if (node && node->is_string())
+        {
+          const std::string v   = node->get<std::string>();
+          char             *end = nullptr;
+          const double      x   = std::strtod(v.c_str(), &end);
+          return end != v.c_str() ? x : std::nan("");
+        }
+      return std::nan("");
+    }
+
+    /// summary.json of a variant's folder (InputError-free: throws
+    /// std::exception when missing or not JSON).
+    Json
+    read_summary(const fs::path &file)
+    {
+      std::ifstream in(file);
+      if (!in)
+        throw std::runtime_error("cannot read " + file.string());
+      return Json::parse(in);
     }
 
     // ---- running the variants ---------------------------------------------
@@ -693,10 +701,8 @@ namespace rockfill::cases
         return false;
       try
         {
-          boost::property_tree::ptree t;
-          boost::property_tree::read_json(
-            (fs::path(dir) / "summary.json").string(), t);
-          return t.get<std::string>("status", "") == "ok";
+          const Json t = read_summary(fs::path(dir) / "summary.json");
+          return t.value("status", std::string()) == "ok";
         }
       catch (const std::exception &)
         {
@@ -807,22 +813,23 @@ namespace rockfill::cases
     void
     compute_errors(Study &st, const std::string &out_dir)
     {
-      namespace pt = boost::property_tree;
-      auto folder  = [&](const Variant &v) {
+      auto folder = [&](const Variant &v) {
         return fs::path(out_dir) / "variants" / v.folder;
       };
-      std::vector<pt::ptree> summaries(st.variants.size());
+      std::vector<Json> summaries(st.variants.size());
       for (std::size_t k = 0; k < st.variants.size(); ++k)
         {
           Variant &v = st.variants[k];
           try
             {
-              pt::read_json((folder(v) / "summary.json").string(),
-                            summaries[k]);
+              summaries[k] = read_summary(folder(v) / "summary.json");
               const std::string status =
-                summaries[k].get<std::string>("status", "");
+                summaries[k].value("status", std::string());
               v.ok        = status == "ok";
-              v.reason    = summaries[k].get<std::string>("reason", "");
+              v.reason    = summaries[k].contains("reason") &&
+                             summaries[k]["reason"].is_string() ?
+                              summaries[k]["reason"].get<std::string>() :
+                              std::string();
               v.run_total = json_number(summaries[k], "timings_s/total");
               if (!v.ok && v.reason.empty())
                 v.reason = "status '" + status + "'";
@@ -963,26 +970,25 @@ namespace rockfill::cases
             o << t[k] << "," << e[k] << "," << int(front[k]) << "\n";
       });
 
-      Json j = Json::object();
-      j.set("program", "rockfill study");
-      j.set("command", command);
-      j.set("study_file", st.file);
-      j.set("base_scene", st.base_scene);
-      j.set("scene_type", st.base_type);
-      j.set("executable", exe);
-      j.set("reference", st.reference);
-      j.set("metric", st.metric);
-      j.set("error_measure", st.measure);
-      j.set(
-        "wall_clock_definition",
-        "wall_clock_s: the variant's own summary.json timings_s/total (scene "
-        "parsing to the last file written); process_wall_clock_s adds the "
-        "start-up of the rockfill process");
-      j.set("timing",
-            timed ? "variants run one at a time: wall-clocks comparable" :
-                    "variants run " + std::to_string(st.jobs) +
-                      " at a time: wall-clocks NOT comparable (untimed)");
-      Json &doc = j["metric_definition"];
+      Json j             = Json::object();
+      j["program"]       = ("rockfill study");
+      j["command"]       = (command);
+      j["study_file"]    = (st.file);
+      j["base_scene"]    = (st.base_scene);
+      j["scene_type"]    = (st.base_type);
+      j["executable"]    = (exe);
+      j["reference"]     = (st.reference);
+      j["metric"]        = (st.metric);
+      j["error_measure"] = (st.measure);
+      j["wall_clock_definition"] =
+        ("wall_clock_s: the variant's own summary.json timings_s/total (scene "
+         "parsing to the last file written); process_wall_clock_s adds the "
+         "start-up of the rockfill process");
+      j["timing"] =
+        (timed ? "variants run one at a time: wall-clocks comparable" :
+                 "variants run " + std::to_string(st.jobs) +
+                   " at a time: wall-clocks NOT comparable (untimed)");
+      JsonNode doc = JsonNode(j)["metric_definition"];
       if (st.metric == "curve")
         {
           doc.set("history",
@@ -1007,7 +1013,8 @@ namespace rockfill::cases
         }
       else if (st.metric == "scalars")
         {
-          Json &keys = doc["scalars"] = Json::array();
+          JsonNode keys = doc["scalars"];
+          keys.assign(Json::array());
           for (const auto &s : st.scalars)
             keys.push(s);
           doc.set("error",
@@ -1018,34 +1025,33 @@ namespace rockfill::cases
         doc.set("error",
                 "|" + st.value_key + " / " + st.analytic_key +
                   " - 1| of each variant");
-      Json &vs = j["variants"] = Json::array();
+      JsonNode vs = JsonNode(j)["variants"];
+      vs.assign(Json::array());
       for (std::size_t k = 0; k < n; ++k)
         {
-          const auto &v  = st.variants[k];
-          Json        vj = Json::object();
-          vj.set("name", v.name);
-          vj.set("folder", "variants/" + v.folder);
-          Json &ov = vj["overrides"] = Json::object();
+          const auto &v   = st.variants[k];
+          Json        vj  = Json::object();
+          vj["name"]      = (v.name);
+          vj["folder"]    = ("variants/" + v.folder);
+          vj["overrides"] = Json::object();
           for (const auto &a : v.overrides)
-            ov.set(a.path(), a.value);
-          vj.set("status", v.ok ? "ok" : "failed");
+            vj["overrides"][a.path()] = a.value;
+          vj["status"] = (v.ok ? "ok" : "failed");
           if (!v.reason.empty())
-            vj.set("reason", v.reason);
-          vj.set("exit_status", v.exit_status);
-          vj.set("wall_clock_s", v.run_total);
-          vj.set("process_wall_clock_s", v.wall_clock);
-          vj.set("reused", v.reused);
-          vj.set("error", v.error);
-          Json &ej = vj["errors"] = Json::object();
+            vj["reason"] = (v.reason);
+          vj["exit_status"]          = (v.exit_status);
+          vj["wall_clock_s"]         = (v.run_total);
+          vj["process_wall_clock_s"] = (v.wall_clock);
+          vj["reused"]               = (v.reused);
+          vj["error"]                = (v.error);
+          vj["errors"]               = Json::object();
           for (const auto &[m, x] : v.errors)
-            ej.set(m, x);
-          vj.set("pareto", bool(front[k]));
+            vj["errors"][m] = x;
+          vj["pareto"] = (bool(front[k]));
           vs.push(vj);
         }
-      folder.write("study.json", [&](std::ostream &o) {
-        j.write(o);
-        o << "\n";
-      });
+      folder.write("study.json",
+                   [&](std::ostream &o) { o << j.dump(2) << "\n"; });
 
       // log-log plot, the Pareto front joined, the reference as a line
       std::ostringstream g;
@@ -1062,8 +1068,8 @@ namespace rockfill::cases
           << t[st.ref_index] << ", graph 0.95 right offset -0.5,0\n";
       for (std::size_t k = 0; k < n; ++k)
         if (std::isfinite(t[k]) && std::isfinite(e[k]) && e[k] > 0)
-          g << "set label " << json_quote(st.variants[k].name) << " at " << t[k]
-            << "," << e[k] << " offset 0.7,0.5 font ',9'\n";
+          g << "set label " << Json(st.variants[k].name).dump() << " at "
+            << t[k] << "," << e[k] << " offset 0.7,0.5 font ',9'\n";
       g << "plot 'study_plot.csv' every ::1 using 1:2 with points pt 7 ps 1.3 "
            "lc rgb 'gray50' title 'variants', \\\n"
            "  '' every ::1 using 1:($3 > 0 ? $2 : 1/0) with linespoints pt 6 "
@@ -1076,147 +1082,95 @@ namespace rockfill::cases
   } // namespace
 
   int
-  study_main(int argc, char **argv)
+  run_study(const StudyOptions &o)
   {
-    try
-      {
-        std::string             file, output, base;
-        std::vector<Assignment> sets;
-        bool                    quiet = false, reuse = false;
-        long                    jobs = 0;
-        for (int k = 2; k < argc; ++k)
-          {
-            const std::string a     = argv[k];
-            auto              value = [&]() -> std::string {
-              if (k + 1 >= argc)
-                throw InputError("option " + a + " needs a value");
-              return argv[++k];
-            };
-            if (a == "--output")
-              output = value();
-            else if (a == "--jobs")
-              {
-                const std::string v   = value();
-                char             *end = nullptr;
-                jobs                  = std::strtol(v.c_str(), &end, 10);
-                if (end == v.c_str() || *end != '\0' || jobs < 1 || jobs > 256)
-                  throw InputError("--jobs '" + v +
-                                   "': allowed: an integer 1..256");
-              }
-            else if (a == "--quiet")
-              quiet = true;
-            else if (a == "--reuse")
-              reuse = true;
-            else if (a == "--base")
-              base = value();
-            else if (a == "--set")
-              sets.push_back(parse_override(value()));
-            else if (!a.empty() && a[0] == '-')
-              throw InputError("unknown option '" + a +
-                               "' for 'study'; allowed: "
-                               "--output DIR, --jobs N, --base SCENE, --set "
-                               "P=V, --reuse, --quiet");
-            else if (file.empty())
-              file = a;
-            else
-              throw InputError("unexpected argument '" + a +
-                               "' (one study file only)");
-          }
-        if (file.empty())
-          throw InputError(
-            "'rockfill study' needs a study file: rockfill study STUDY.prm");
-        Study st = read_study(file, base);
-        // --set: after the study's own 'all variants' overrides
-        st.common.insert(st.common.end(), sets.begin(), sets.end());
-        validate(st);
-        if (jobs > 0)
-          st.jobs = jobs;
-        const bool  timed = st.jobs == 1;
-        std::string out_dir =
-          !output.empty()    ? output :
-          !st.output.empty() ? st.output :
-                               (fs::path("results") / st.name).string();
-        std::error_code ec;
-        std::string     exe = fs::read_symlink("/proc/self/exe", ec).string();
-        if (ec || exe.empty())
-          exe = argv[0];
+    {
+      const std::string      &file = o.file, &output = o.output;
+      std::vector<Assignment> sets;
+      for (const auto &text : o.sets)
+        sets.push_back(parse_override(text));
+      const bool         quiet = o.quiet, reuse = o.reuse;
+      const long         jobs = o.jobs;
+      const std::string &base = o.base;
+      Study              st   = read_study(file, base);
+      // --set: after the study's own 'all variants' overrides
+      st.common.insert(st.common.end(), sets.begin(), sets.end());
+      validate(st);
+      if (jobs > 0)
+        st.jobs = jobs;
+      const bool  timed = st.jobs == 1;
+      std::string out_dir =
+        !output.empty()    ? output :
+        !st.output.empty() ? st.output :
+                             (fs::path("results") / st.name).string();
+      const std::string &exe = o.executable;
 
-        // --- from here on, things are written ------------------------------
-        std::unique_ptr<OutputFolder> folder;
-        try
-          {
-            folder = std::make_unique<OutputFolder>(out_dir);
-          }
-        catch (const std::exception &e)
-          {
-            throw InputError(std::string("--output/study/output directory: ") +
-                             e.what());
-          }
-        out_dir = folder->path();
-        if (!quiet)
-          std::cout
-            << "rockfill study: " << st.variants.size() << " variants of "
-            << st.base_scene << " (" << st.base_type << "), reference '"
-            << st.reference << "', metric " << st.metric << " (" << st.measure
-            << ")\nrockfill study: "
-            << (timed ?
-                  "variants run one at a time, so that their wall-clocks "
-                  "are comparable" :
-                  "variants run " + std::to_string(st.jobs) +
-                    " at a time: wall-clocks are NOT comparable (untimed)")
-            << "\n"
-            << std::flush;
-        run_variants(st, exe, out_dir, quiet, reuse);
-        compute_errors(st, out_dir);
-        std::string command;
-        for (int k = 0; k < argc; ++k)
-          command += (k ? " " : "") + std::string(argv[k]);
-        write_outputs(st, *folder, timed, command, exe);
+      // --- from here on, things are written ------------------------------
+      std::unique_ptr<OutputFolder> folder;
+      try
+        {
+          folder = std::make_unique<OutputFolder>(out_dir);
+        }
+      catch (const std::exception &e)
+        {
+          throw InputError(std::string("--output/study/output directory: ") +
+                           e.what());
+        }
+      out_dir = folder->path();
+      if (!quiet)
+        std::cout
+          << "rockfill study: " << st.variants.size() << " variants of "
+          << st.base_scene << " (" << st.base_type << "), reference '"
+          << st.reference << "', metric " << st.metric << " (" << st.measure
+          << ")\nrockfill study: "
+          << (timed ? "variants run one at a time, so that their wall-clocks "
+                      "are comparable" :
+                      "variants run " + std::to_string(st.jobs) +
+                        " at a time: wall-clocks are NOT comparable (untimed)")
+          << "\n"
+          << std::flush;
+      run_variants(st, exe, out_dir, quiet, reuse);
+      compute_errors(st, out_dir);
+      write_outputs(st, *folder, timed, o.command_line, exe);
 
-        bool all_ok = true;
-        std::cout << "rockfill study: "
-                  << (timed ? "timed" : "untimed (parallel)")
-                  << " results (error = " << st.measure << " against '"
-                  << st.reference << "'):\n";
-        std::printf("  %-24s %-7s %12s %12s %s\n",
-                    "variant",
-                    "status",
-                    "wall_clock_s",
-                    "error",
-                    "pareto");
-        const auto front = [&] {
-          std::vector<double> t, e;
-          for (const auto &v : st.variants)
-            {
-              t.push_back(v.run_total);
-              e.push_back(v.error);
-            }
-          return pareto_front(t, e);
-        }();
-        for (std::size_t k = 0; k < st.variants.size(); ++k)
+      bool all_ok = true;
+      std::cout << "rockfill study: "
+                << (timed ? "timed" : "untimed (parallel)")
+                << " results (error = " << st.measure << " against '"
+                << st.reference << "'):\n";
+      std::printf("  %-24s %-7s %12s %12s %s\n",
+                  "variant",
+                  "status",
+                  "wall_clock_s",
+                  "error",
+                  "pareto");
+      const auto front = [&] {
+        std::vector<double> t, e;
+        for (const auto &v : st.variants)
           {
-            const auto &v = st.variants[k];
-            all_ok        = all_ok && v.ok;
-            std::printf("  %-24s %-7s %12.4g %12.4g %s%s\n",
-                        v.name.c_str(),
-                        v.ok ? "ok" : "failed",
-                        v.run_total,
-                        v.error,
-                        front[k] ? "*" : "",
-                        k == st.ref_index ? " (reference)" : "");
-            if (!v.ok)
-              std::printf("      reason: %s\n", v.reason.c_str());
+            t.push_back(v.run_total);
+            e.push_back(v.error);
           }
-        std::fflush(stdout);
-        std::cout << "rockfill study: results in " << out_dir
-                  << "/: study.csv study.json error_vs_time.png variants/\n";
-        return all_ok ? 0 : 1;
-      }
-    catch (const InputError &e)
-      {
-        for (const auto &line : e.lines())
-          std::cerr << "rockfill: error: " << line << "\n";
-        return 2;
-      }
+        return pareto_front(t, e);
+      }();
+      for (std::size_t k = 0; k < st.variants.size(); ++k)
+        {
+          const auto &v = st.variants[k];
+          all_ok        = all_ok && v.ok;
+          std::printf("  %-24s %-7s %12.4g %12.4g %s%s\n",
+                      v.name.c_str(),
+                      v.ok ? "ok" : "failed",
+                      v.run_total,
+                      v.error,
+                      front[k] ? "*" : "",
+                      k == st.ref_index ? " (reference)" : "");
+          if (!v.ok)
+            std::printf("      reason: %s\n", v.reason.c_str());
+        }
+      std::fflush(stdout);
+      std::cout << "rockfill study: results in " << out_dir
+                << "/: study.csv study.json error_vs_time.png variants/\n";
+      return all_ok ? 0 : 1;
+    }
   }
 } // namespace rockfill::cases

@@ -89,12 +89,24 @@ namespace rockfill::cases
   pareto_front(const std::vector<double> &time,
                const std::vector<double> &error);
 
+  /// What `rockfill study` was asked to do (app/cli.cc fills it).
+  struct StudyOptions
+  {
+    std::string              file, output, base;
+    std::vector<std::string> sets;      ///< --set P=V for every variant
+    unsigned                 jobs  = 0; ///< 0: the study file's
+    bool                     quiet = false, reuse = false;
+    std::string              command_line;
+    std::string              executable; ///< the rockfill that runs variants
+  };
+
   /**
-   * @brief `rockfill study STUDY.prm [--output DIR] [--jobs N] [--quiet]`
-   * (argv[0] is the rockfill executable, argv[1] "study"). Exit status:
-   * 0 every variant ran, 1 some variant failed (study still written),
-   * 2 bad input (nothing written).
+   * @brief Runs a study: every variant as its own `rockfill run` process,
+   * the errors against the reference, study.csv, study.json and the plot.
+   * Exit status: 0 every variant ran, 1 some variant failed (the study is
+   * still written); InputError (exit status 2, nothing written) for a bad
+   * study file or option.
    */
   int
-  study_main(int argc, char **argv);
+  run_study(const StudyOptions &options);
 } // namespace rockfill::cases

@@ -114,8 +114,10 @@ namespace rockfill::dem
         10.0);
       v("normal damping ratio",
         law.damping_n,
-        "Viscous damping ratio beta of the normal dashpot of {what}; "
-        "restitution e = exp(-pi beta/sqrt(1-beta^2))",
+        "Viscous damping ratio beta of the normal dashpot of {what}; for "
+        "the linear law the restitution is e = exp(-pi beta/sqrt(1-beta^2)), "
+        "for hertz mindlin (dashpot on the tangent stiffness) see "
+        "docs/physics.md §11",
         0.0,
         0.99);
       v("shear damping ratio",

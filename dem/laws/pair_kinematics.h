@@ -33,9 +33,33 @@ namespace rockfill::dem
   };
 
   /**
+   * @brief The kinematics of disks i, j with unit normal n (from i to j),
+   * centre distance `dist` > 0, radii r_i, r_j, relative velocity of the
+   * centres dv = v_j - v_i and spins w_i, w_j.
+   */
+  inline PairKinematics2D
+  pair_kinematics_2d_along(const Vec<2> &n,
+                           const double  dist,
+                           const double  ri,
+                           const double  rj,
+                           const Vec<2> &dv,
+                           const double  wi,
+                           const double  wj)
+  {
+    PairKinematics2D k;
+    k.normal  = n;
+    k.tangent = Vec<2>(-k.normal.y(), k.normal.x());
+    k.overlap = ri + rj - dist;
+    k.arm_i   = ri - 0.5 * k.overlap;
+    k.arm_j   = rj - 0.5 * k.overlap;
+    k.vn      = dv.dot(k.normal);
+    k.vt      = dv.dot(k.tangent) - (wi * k.arm_i + wj * k.arm_j);
+    return k;
+  }
+
+  /**
    * @brief The kinematics of disks i, j with centre distance `dist` =
-   * |d|, d = x_j - x_i (dist > 0), radii r_i, r_j, relative velocity of
-   * the centres dv = v_j - v_i and spins w_i, w_j.
+   * |d|, d = x_j - x_i (dist > 0); n = d/dist.
    */
   inline PairKinematics2D
   pair_kinematics_2d(const Vec<2> &d,
@@ -46,14 +70,6 @@ namespace rockfill::dem
                      const double  wi,
                      const double  wj)
   {
-    PairKinematics2D k;
-    k.normal  = d / dist;
-    k.tangent = Vec<2>(-k.normal.y(), k.normal.x());
-    k.overlap = ri + rj - dist;
-    k.arm_i   = ri - 0.5 * k.overlap;
-    k.arm_j   = rj - 0.5 * k.overlap;
-    k.vn      = dv.dot(k.normal);
-    k.vt      = dv.dot(k.tangent) - (wi * k.arm_i + wj * k.arm_j);
-    return k;
+    return pair_kinematics_2d_along(d / dist, dist, ri, rj, dv, wi, wj);
   }
 } // namespace rockfill::dem

@@ -73,17 +73,21 @@ namespace rockfill::dem
           {
             if (state[k] != BondState::intact)
               continue;
-            const unsigned         ia = a[k], ib = b[k];
-            const V                d         = mx_[ib] - mx_[ia];
-            const PairKinematics2D g         = pair_kinematics_2d(d,
-                                                          d.norm(),
-                                                          rad_[ia],
-                                                          rad_[ib],
-                                                          mv_[ib] - mv_[ia],
-                                                          mw_[ia],
-                                                          mw_[ib]);
-            const double           dw        = mw_[ib] - mw_[ia];
-            const double           h         = fresh[k] ? 0.0 : dt_;
+            const unsigned ia = a[k], ib = b[k];
+            const V        d    = mx_[ib] - mx_[ia];
+            const double   dist = d.norm();
+            // n = d*(1/|d|), not d/|d|: the rounding the bond pass has always
+            // used, so bonded runs reproduce earlier results bit for bit
+            const PairKinematics2D g =
+              pair_kinematics_2d_along(d * (1.0 / dist),
+                                       dist,
+                                       rad_[ia],
+                                       rad_[ib],
+                                       mv_[ib] - mv_[ia],
+                                       mw_[ia],
+                                       mw_[ib]);
+            const double dw                  = mw_[ib] - mw_[ia];
+            const double h                   = fresh[k] ? 0.0 : dt_;
             fresh[k]                         = 0;
             const typename Law::Constants &c = coef[k];
             typename Law::State           &l = load[k];

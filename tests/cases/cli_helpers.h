@@ -78,14 +78,15 @@ namespace rockfill::testing
     return s.str();
   }
 
-  /// Runs `rockfill ARGS` in folder `cwd` (ARGS already shell-quoted).
+  /// Runs `PROGRAM ARGS` in folder `cwd` (ARGS already shell-quoted).
   inline CommandResult
-  run_rockfill(const std::string &args, const TempDir &cwd)
+  run_program(const std::string &program,
+              const std::string &args,
+              const TempDir     &cwd)
   {
     const std::string out = cwd / ".stdout", err = cwd / ".stderr";
-    const std::string cmd = "cd '" + cwd.path() +
-                            "' && '" ROCKFILL_EXECUTABLE "' " + args + " > '" +
-                            out + "' 2> '" + err + "'";
+    const std::string cmd = "cd '" + cwd.path() + "' && '" + program + "' " +
+                            args + " > '" + out + "' 2> '" + err + "'";
     const int     raw = std::system(cmd.c_str());
     CommandResult r;
     r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
@@ -94,5 +95,12 @@ namespace rockfill::testing
     std::filesystem::remove(out);
     std::filesystem::remove(err);
     return r;
+  }
+
+  /// Runs `rockfill ARGS` in folder `cwd` (ARGS already shell-quoted).
+  inline CommandResult
+  run_rockfill(const std::string &args, const TempDir &cwd)
+  {
+    return run_program(ROCKFILL_EXECUTABLE, args, cwd);
   }
 } // namespace rockfill::testing

@@ -1,4 +1,6 @@
 // The `box` scene: settle under gravity, compress with the top wall.
+#include <cases/input/parameter_binding.h>
+#include <cases/io/csv.h>
 #include <cases/scenes/box/box_scene.h>
 
 #include <cases/input/input_error.h>
@@ -51,178 +53,158 @@ namespace rockfill::cases
   } // namespace
 
   void
-  BoxScene::declare_parameters(ParameterHandler &prm) const
+  BoxScene::declare_parameters(ParameterHandler &prm)
   {
-    ContactParameters::declare(prm);
-    IntegrationParameters::declare(prm);
+    p_.contact.declare(prm);
+    p_.integration.declare(prm);
 
     prm.enter_subsection("box");
-    prm.declare_entry(
-      "width",
-      "0.1",
-      Patterns::Double(1e-4, 1e3),
-      "Inner width of the box (m); walls at x = 0 and x = width");
-    prm.declare_entry("height",
-                      "0.2",
-                      Patterns::Double(0.0, 1e3),
-                      "Inner height of the box (m); floor at y = 0. 0 = the "
-                      "packing file's 'top_wall' header value");
+    bind_parameter(prm,
+                   "width",
+                   p_.width,
+                   "Inner width of the box (m); walls at x = 0 and x = width",
+                   Patterns::Double(1e-4, 1e3));
+    bind_parameter(prm,
+                   "height",
+                   p_.height,
+                   "Inner height of the box (m); floor at y = 0. 0 = the "
+                   "packing file's 'top_wall' header value",
+                   Patterns::Double(0.0, 1e3));
     prm.leave_subsection();
-    WallContactParameters::declare(prm, "walls", "member-wall contacts");
-    GrainSceneParameters::declare(prm);
+    p_.wall.declare(prm, "walls", "member-wall contacts");
+    p_.grains.declare(prm);
 
     prm.enter_subsection("packing");
-    prm.declare_entry("source",
-                      "random",
-                      Patterns::Selection("random|file"),
-                      "random: disks placed at random without overlap; file: "
-                      "read from 'file' (one 'x y r' per line, m)");
-    prm.declare_entry("file",
-                      "",
-                      Patterns::Anything(),
-                      "Packing file (source = file), relative to the scene "
-                      "file's folder");
-    prm.declare_entry("number of disks",
-                      "300",
-                      Patterns::Integer(1, 10000000),
-                      "Number of disks (source = random)");
-    prm.declare_entry("minimum radius",
-                      "0.002",
-                      Patterns::Double(1e-6, 10.0),
-                      "Smallest disk radius (m); radii uniform in [min, max]");
-    prm.declare_entry("maximum radius",
-                      "0.004",
-                      Patterns::Double(1e-6, 10.0),
-                      "Largest disk radius (m)");
-    prm.declare_entry(
-      "density",
-      "2650",
-      Patterns::Double(1.0, 1e5),
-      "Density of the disks (kg/m^3); mass rho pi r^2 t, t = 1 m");
-    prm.declare_entry("fill height",
-                      "0",
-                      Patterns::Double(0.0, 1e3),
-                      "Height of the region the random disks are placed in "
-                      "(m); 0 = the box height");
+    bind_parameter(prm,
+                   "source",
+                   p_.source,
+                   "random: disks placed at random without overlap; file: "
+                   "read from 'file' (one 'x y r' per line, m)",
+                   Patterns::Selection("random|file"));
+    bind_parameter(prm,
+                   "file",
+                   p_.file,
+                   "Packing file (source = file), relative to the scene "
+                   "file's folder",
+                   Patterns::Anything());
+    bind_parameter(prm,
+                   "number of disks",
+                   p_.n_disks,
+                   "Number of disks (source = random)",
+                   Patterns::Integer(1, 10000000));
+    bind_parameter(prm,
+                   "minimum radius",
+                   p_.r_min,
+                   "Smallest disk radius (m); radii uniform in [min, max]",
+                   Patterns::Double(1e-6, 10.0));
+    bind_parameter(prm,
+                   "maximum radius",
+                   p_.r_max,
+                   "Largest disk radius (m)",
+                   Patterns::Double(1e-6, 10.0));
+    bind_parameter(prm,
+                   "density",
+                   p_.density,
+                   "Density of the disks (kg/m^3); mass rho pi r^2 t, t = 1 m",
+                   Patterns::Double(1.0, 1e5));
+    bind_parameter(prm,
+                   "fill height",
+                   p_.fill_height,
+                   "Height of the region the random disks are placed in "
+                   "(m); 0 = the box height",
+                   Patterns::Double(0.0, 1e3));
     prm.leave_subsection();
 
     prm.enter_subsection("settle");
-    prm.declare_entry("max duration",
-                      "1.0",
-                      Patterns::Double(0.0, 1e6),
-                      "Longest settling time (simulated s); 0 = no limit");
-    prm.declare_entry("max steps",
-                      "0",
-                      Patterns::Integer(0),
-                      "Most settling steps; 0 = no limit");
-    prm.declare_entry("unbalanced ratio tolerance",
-                      "1e-3",
-                      Patterns::Double(0.0, 1.0),
-                      "Settling ends when the mean unbalanced force over the "
-                      "mean contact force is below this; 0 = run to the limit");
-    prm.declare_entry("lower top wall",
-                      "true",
-                      Patterns::Bool(),
-                      "Before compression, move the top wall down onto the "
-                      "packing's surface");
+    bind_parameter(prm,
+                   "max duration",
+                   p_.settle_duration,
+                   "Longest settling time (simulated s); 0 = no limit",
+                   Patterns::Double(0.0, 1e6));
+    bind_parameter(prm,
+                   "max steps",
+                   p_.settle_steps,
+                   "Most settling steps; 0 = no limit",
+                   Patterns::Integer(0));
+    bind_parameter(prm,
+                   "unbalanced ratio tolerance",
+                   p_.settle_ratio,
+                   "Settling ends when the mean unbalanced force over the "
+                   "mean contact force is below this; 0 = run to the limit",
+                   Patterns::Double(0.0, 1.0));
+    bind_parameter(prm,
+                   "lower top wall",
+                   p_.lower_top_wall,
+                   "Before compression, move the top wall down onto the "
+                   "packing's surface",
+                   Patterns::Bool());
     prm.leave_subsection();
 
     prm.enter_subsection("compression");
-    prm.declare_entry("mode",
-                      "servo",
-                      Patterns::Selection("servo|velocity"),
-                      "servo: the top wall is servo-controlled to the target "
-                      "stress; velocity: it moves down at 'velocity'");
-    prm.declare_entry("target stress",
-                      "1e5",
-                      Patterns::Double(0.0, 1e10),
-                      "Servo target of the top-wall stress (Pa)");
-    prm.declare_entry("stress tolerance",
-                      "0.01",
-                      Patterns::Double(1e-6, 1.0),
-                      "Servo stage ends when |stress/target - 1| is below "
-                      "this and the unbalanced ratio below its tolerance");
-    prm.declare_entry("unbalanced ratio tolerance",
-                      "1e-3",
-                      Patterns::Double(0.0, 1.0),
-                      "Equilibrium tolerance of the servo stage");
-    prm.declare_entry("gain factor",
-                      "0.5",
-                      Patterns::Double(1e-6, 1.0),
-                      "Servo gain alpha: v = alpha (F_target - F)/(K dt)");
-    prm.declare_entry("max speed",
-                      "0.05",
-                      Patterns::Double(1e-9, 100.0),
-                      "Servo speed cap (m/s)");
-    prm.declare_entry("velocity",
-                      "0.01",
-                      Patterns::Double(0.0, 100.0),
-                      "Downward speed of the top wall (m/s, velocity mode)");
-    prm.declare_entry("max duration",
-                      "1.0",
-                      Patterns::Double(0.0, 1e6),
-                      "Longest compression time (simulated s); 0 = no limit");
-    prm.declare_entry("max steps",
-                      "0",
-                      Patterns::Integer(0),
-                      "Most compression steps; 0 = no limit");
+    bind_parameter(prm,
+                   "mode",
+                   p_.mode,
+                   "servo: the top wall is servo-controlled to the target "
+                   "stress; velocity: it moves down at 'velocity'",
+                   Patterns::Selection("servo|velocity"));
+    bind_parameter(prm,
+                   "target stress",
+                   p_.target_stress,
+                   "Servo target of the top-wall stress (Pa)",
+                   Patterns::Double(0.0, 1e10));
+    bind_parameter(prm,
+                   "stress tolerance",
+                   p_.stress_tolerance,
+                   "Servo stage ends when |stress/target - 1| is below "
+                   "this and the unbalanced ratio below its tolerance",
+                   Patterns::Double(1e-6, 1.0));
+    bind_parameter(prm,
+                   "unbalanced ratio tolerance",
+                   p_.compression_ratio,
+                   "Equilibrium tolerance of the servo stage",
+                   Patterns::Double(0.0, 1.0));
+    bind_parameter(prm,
+                   "gain factor",
+                   p_.gain,
+                   "Servo gain alpha: v = alpha (F_target - F)/(K dt)",
+                   Patterns::Double(1e-6, 1.0));
+    bind_parameter(prm,
+                   "max speed",
+                   p_.max_speed,
+                   "Servo speed cap (m/s)",
+                   Patterns::Double(1e-9, 100.0));
+    bind_parameter(prm,
+                   "velocity",
+                   p_.velocity,
+                   "Downward speed of the top wall (m/s, velocity mode)",
+                   Patterns::Double(0.0, 100.0));
+    bind_parameter(prm,
+                   "max duration",
+                   p_.compression_duration,
+                   "Longest compression time (simulated s); 0 = no limit",
+                   Patterns::Double(0.0, 1e6));
+    bind_parameter(prm,
+                   "max steps",
+                   p_.compression_steps,
+                   "Most compression steps; 0 = no limit",
+                   Patterns::Integer(0));
     prm.leave_subsection();
 
     prm.enter_subsection("recording");
-    prm.declare_entry("rows per stage",
-                      "200",
-                      Patterns::Integer(1, 1000000),
-                      "History rows recorded per stage (evenly in time over "
-                      "the stage's limit)");
+    bind_parameter(prm,
+                   "rows per stage",
+                   p_.rows_per_stage,
+                   "History rows recorded per stage (evenly in time over "
+                   "the stage's limit)",
+                   Patterns::Integer(1, 1000000));
     prm.leave_subsection();
   }
 
   void
-  BoxScene::parse_parameters(ParameterHandler &prm)
+  BoxScene::parse_parameters(ParameterHandler &)
   {
     ErrorList errors;
-    p_.contact.parse(prm);
-    p_.integration.parse(prm);
-    p_.wall.parse(prm, "walls");
-    errors.collect([&] { p_.grains.parse(prm); });
-
-    prm.enter_subsection("box");
-    p_.width  = prm.get_double("width");
-    p_.height = prm.get_double("height");
-    prm.leave_subsection();
-
-    prm.enter_subsection("packing");
-    p_.source      = prm.get("source");
-    p_.file        = prm.get("file");
-    p_.n_disks     = prm.get_integer("number of disks");
-    p_.r_min       = prm.get_double("minimum radius");
-    p_.r_max       = prm.get_double("maximum radius");
-    p_.density     = prm.get_double("density");
-    p_.fill_height = prm.get_double("fill height");
-    prm.leave_subsection();
-
-    prm.enter_subsection("settle");
-    p_.settle_duration = prm.get_double("max duration");
-    p_.settle_steps    = prm.get_integer("max steps");
-    p_.settle_ratio    = prm.get_double("unbalanced ratio tolerance");
-    p_.lower_top_wall  = prm.get_bool("lower top wall");
-    prm.leave_subsection();
-
-    prm.enter_subsection("compression");
-    p_.mode                 = prm.get("mode");
-    p_.target_stress        = prm.get_double("target stress");
-    p_.stress_tolerance     = prm.get_double("stress tolerance");
-    p_.compression_ratio    = prm.get_double("unbalanced ratio tolerance");
-    p_.gain                 = prm.get_double("gain factor");
-    p_.max_speed            = prm.get_double("max speed");
-    p_.velocity             = prm.get_double("velocity");
-    p_.compression_duration = prm.get_double("max duration");
-    p_.compression_steps    = prm.get_integer("max steps");
-    prm.leave_subsection();
-
-    prm.enter_subsection("recording");
-    p_.rows_per_stage = prm.get_integer("rows per stage");
-    prm.leave_subsection();
+    errors.collect([&] { p_.grains.check(); });
 
     // cross-checks
     if (p_.r_min > p_.r_max)
@@ -505,7 +487,8 @@ namespace rockfill::cases
         psd.add_row({static_cast<double>(stage), pt.size, pt.fraction_passing});
     };
     record_psd(0);
-    Json &stage_list = ctx.summary["stages"] = Json::array();
+    JsonNode stage_list = ctx.summary["stages"];
+    stage_list.assign(Json::array());
     snapshot();
 
     // history rows evenly over the stage's limit
@@ -546,7 +529,7 @@ namespace rockfill::cases
         },
         wants,
         record,
-        ctx.info.progress,
+        ctx.control(),
         tol > 0);
       sim_.request_diagnostics();
       sim_.step();
@@ -613,7 +596,7 @@ namespace rockfill::cases
         },
         wants,
         record,
-        ctx.info.progress,
+        ctx.control(),
         servo);
       sim_.request_diagnostics();
       sim_.step();
@@ -673,7 +656,7 @@ namespace rockfill::cases
         }
     }
 
-    Json &r = ctx.results();
+    JsonNode r = ctx.results();
     sim_.request_diagnostics();
     sim_.step();
     const auto &d = sim_.diagnostics();
@@ -699,7 +682,7 @@ namespace rockfill::cases
         "compression stage ended by its limit (" + compression.end_reason +
         ") before the target stress and equilibrium held");
 
-    Json &tp = r["throughput"];
+    JsonNode tp = r["throughput"];
     tp.set("stage", "compression");
     tp.set("members", sim_.particles.n_members());
     tp.set("steps", compression.steps);
@@ -713,7 +696,7 @@ namespace rockfill::cases
     tp.set("mean_contacts_per_member",
            n_samples > 0 ? sum_contacts / n_samples : 0.0);
 
-    Json &counts = ctx.summary["counts"];
+    JsonNode counts = ctx.summary["counts"];
     counts.set("bodies", sim_.particles.n_bodies());
     counts.set("members", sim_.particles.n_members());
     counts.set("walls", static_cast<unsigned>(sim_.walls.size()));
@@ -734,11 +717,11 @@ namespace rockfill::cases
     counts.set("time_step_s", sim_.time_step());
     counts.set("critical_time_step_s", sim_.critical_step().dt);
 
-    Json &t = ctx.summary["timings_s"];
+    JsonNode t = ctx.summary["timings_s"];
     for (const auto &[section, seconds] :
          timer.get_summary_data(dealii::TimerOutput::total_wall_time))
       t.set(section, seconds);
-    Json &prof = ctx.summary["step_profile_s"];
+    JsonNode prof = ctx.summary["step_profile_s"];
     for (unsigned k = 0; k < dem::StepProfile::n_phases; ++k)
       prof.set(dem::StepProfile::name(k), sim_.profile().seconds[k]);
   }

@@ -29,7 +29,7 @@ namespace rockfill::cases
   {
   public:
     void
-    declare_parameters(dealii::ParameterHandler &prm) const override;
+    declare_parameters(dealii::ParameterHandler &prm) override;
     void
     parse_parameters(dealii::ParameterHandler &prm) override;
     void

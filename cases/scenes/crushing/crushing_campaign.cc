@@ -1,4 +1,6 @@
 // The crushing campaign: tests in parallel, statistics, calibration.
+#include <cases/input/parameter_binding.h>
+#include <cases/io/csv.h>
 #include <cases/scenes/crushing/crushing_campaign.h>
 
 #include <cases/input/input_error.h>
@@ -64,32 +66,28 @@ namespace rockfill::cases
     Json
     fit_json(const WeibullFit &f)
     {
-      Json j = Json::object();
-      j.set("sigma0_Pa", f.sigma0);
-      j.set("sigma0_95ci_Pa", Json::array());
-      j["sigma0_95ci_Pa"].push(f.sigma0_low);
-      j["sigma0_95ci_Pa"].push(f.sigma0_high);
-      j.set("m", f.m);
-      j.set("m_95ci", Json::array());
-      j["m_95ci"].push(f.m_low);
-      j["m_95ci"].push(f.m_high);
+      Json j              = Json::object();
+      j["sigma0_Pa"]      = (f.sigma0);
+      j["sigma0_95ci_Pa"] = Json::array({f.sigma0_low, f.sigma0_high});
+      j["m"]              = (f.m);
+      j["m_95ci"]         = Json::array({f.m_low, f.m_high});
       if (f.method == "regression")
-        j.set("r_squared", f.r_squared);
+        j["r_squared"] = (f.r_squared);
       return j;
     }
 
     Json
     report_json(const WeibullReport &r)
     {
-      Json j = Json::object();
-      j.set("n", r.n);
-      j.set("regression", fit_json(r.regression));
-      j.set("maximum_likelihood", fit_json(r.likelihood));
-      Json &ks = j["kolmogorov_smirnov"];
+      Json j                  = Json::object();
+      j["n"]                  = (r.n);
+      j["regression"]         = (fit_json(r.regression));
+      j["maximum_likelihood"] = (fit_json(r.likelihood));
+      JsonNode ks             = JsonNode(j)["kolmogorov_smirnov"];
       ks.set("against", "the regression fit");
       ks.set("D_n", r.ks_d);
       ks.set("p_value_exact", r.ks_p);
-      Json &crit = ks["critical_values"];
+      JsonNode crit = ks["critical_values"];
       for (std::size_t k = 0; k < r.ks_alpha.size(); ++k)
         {
           char key[32];
@@ -104,92 +102,86 @@ namespace rockfill::cases
   } // namespace
 
   void
-  CrushingCampaignScene::declare_parameters(ParameterHandler &prm) const
+  CrushingCampaignScene::declare_parameters(ParameterHandler &prm)
   {
-    CrushingSetup::declare(prm);
+    setup_.declare(prm);
     prm.enter_subsection("campaign");
-    prm.declare_entry(
-      "size classes",
-      "0.0095-0.0191, 0.0191-0.0254, 0.0254-0.0381, 0.0381-0.0504",
-      Patterns::List(Patterns::Anything(), 1),
-      "Size classes as d_min-d_max in m, comma separated (the "
-      "paper's four classes by default); diameters uniform in "
-      "each class");
-    prm.declare_entry("tests per class",
-                      "30",
-                      Patterns::Integer(3, 100000),
-                      "Number of tests in each size class");
-    prm.declare_entry("threads",
-                      "0",
-                      Patterns::Integer(0, 1024),
-                      "Worker threads; 0 = all cores");
-    prm.declare_entry("plotting position",
-                      "mean rank",
-                      Patterns::Selection("mean rank|median rank|hazen"),
-                      "Plotting position of the regression fit: mean rank "
-                      "S = 1 - i/(N+1), median rank 1 - (i-0.3)/(N+0.4), "
-                      "Hazen 1 - (i-0.5)/N");
+    bind_parameter(prm,
+                   "size classes",
+                   size_classes_,
+                   "Size classes as d_min-d_max in m, comma separated (the "
+                   "paper's four classes by default); diameters uniform in "
+                   "each class",
+                   Patterns::List(Patterns::Anything(), 1));
+    bind_parameter(prm,
+                   "tests per class",
+                   tests_per_class_,
+                   "Number of tests in each size class",
+                   Patterns::Integer(3, 100000));
+    bind_parameter(prm,
+                   "threads",
+                   threads_,
+                   "Worker threads; 0 = all cores",
+                   Patterns::Integer(0, 1024));
+    bind_parameter(
+      prm,
+      "plotting position",
+      plotting_name_,
+      "Plotting position of the regression fit: mean rank S = 1 - "
+      "i/(N+1), median rank 1 - (i-0.3)/(N+0.4), Hazen 1 - (i-0.5)/N",
+      Patterns::Selection("mean rank|median rank|hazen"));
     prm.leave_subsection();
     prm.enter_subsection("calibration");
-    prm.declare_entry("enabled",
-                      "false",
-                      Patterns::Bool(),
-                      "Calibrate the bond strengths so that the pooled "
-                      "campaign's regression sigma0 and m match the targets");
-    prm.declare_entry(
+    bind_parameter(prm,
+                   "enabled",
+                   calibrate_,
+                   "Calibrate the bond strengths so that the pooled "
+                   "campaign's regression sigma0 and m match the targets",
+                   Patterns::Bool());
+    bind_parameter(
+      prm,
       "target sigma0",
-      "5.33e6",
-      Patterns::Double(1.0, 1e12),
-      "Target pooled characteristic strength (Pa; paper: 5.33 MPa)");
-    prm.declare_entry("target m",
-                      "2.43",
-                      Patterns::Double(0.1, 1000.0),
-                      "Target pooled Weibull modulus (paper: 2.43)");
-    prm.declare_entry("calibrate modulus",
-                      "true",
-                      Patterns::Bool(),
-                      "Also adjust the Weibull modulus of the bond strengths "
-                      "(grains/strength spread, needs strength distribution "
-                      "= weibull) to match the target m");
-    prm.declare_entry("max iterations",
-                      "8",
-                      Patterns::Integer(1, 100),
-                      "Most campaigns run by the calibration");
-    prm.declare_entry("tolerance sigma0",
-                      "0.02",
-                      Patterns::Double(1e-6, 1.0),
-                      "Relative tolerance on sigma0");
-    prm.declare_entry("tolerance m",
-                      "0.05",
-                      Patterns::Double(1e-6, 1.0),
-                      "Relative tolerance on m");
+      target_sigma0_,
+      "Target pooled characteristic strength (Pa; paper: 5.33 MPa)",
+      Patterns::Double(1.0, 1e12));
+    bind_parameter(prm,
+                   "target m",
+                   target_m_,
+                   "Target pooled Weibull modulus (paper: 2.43)",
+                   Patterns::Double(0.1, 1000.0));
+    bind_parameter(prm,
+                   "calibrate modulus",
+                   calibrate_modulus_,
+                   "Also adjust the Weibull modulus of the bond strengths "
+                   "(grains/strength spread, needs strength distribution "
+                   "= weibull) to match the target m",
+                   Patterns::Bool());
+    bind_parameter(prm,
+                   "max iterations",
+                   max_iterations_,
+                   "Most campaigns run by the calibration",
+                   Patterns::Integer(1, 100));
+    bind_parameter(prm,
+                   "tolerance sigma0",
+                   tolerance_sigma0_,
+                   "Relative tolerance on sigma0",
+                   Patterns::Double(1e-6, 1.0));
+    bind_parameter(prm,
+                   "tolerance m",
+                   tolerance_m_,
+                   "Relative tolerance on m",
+                   Patterns::Double(1e-6, 1.0));
     prm.leave_subsection();
   }
 
   void
-  CrushingCampaignScene::parse_parameters(ParameterHandler &prm)
+  CrushingCampaignScene::parse_parameters(ParameterHandler &)
   {
     ErrorList errors;
-    setup_.parse(prm);
-    prm.enter_subsection("campaign");
-    const std::string classes = prm.get("size classes");
-    tests_per_class_          = prm.get_integer("tests per class");
-    threads_                  = prm.get_integer("threads");
-    plotting_ = plotting_position_from_string(prm.get("plotting position"));
-    prm.leave_subsection();
-    prm.enter_subsection("calibration");
-    calibrate_         = prm.get_bool("enabled");
-    target_sigma0_     = prm.get_double("target sigma0");
-    target_m_          = prm.get_double("target m");
-    calibrate_modulus_ = prm.get_bool("calibrate modulus");
-    max_iterations_    = prm.get_integer("max iterations");
-    tolerance_sigma0_  = prm.get_double("tolerance sigma0");
-    tolerance_m_       = prm.get_double("tolerance m");
-    prm.leave_subsection();
-
-    std::stringstream list(classes);
-    std::string       item;
-    while (std::getline(list, item, ','))
+    errors.collect([&] { setup_.check(); });
+    plotting_ = plotting_position_from_string(plotting_name_);
+    classes_.clear();
+    for (std::string item : size_classes_)
       {
         const auto b = item.find_first_not_of(" \t"),
                    e = item.find_last_not_of(" \t");
@@ -393,7 +385,7 @@ namespace rockfill::cases
     const bool root = !ctx.info.mpi_worker;
 
     // --- calibration: scale the bond strengths, adjust their modulus -------
-    Json             &cal_json = ctx.results()["calibration"];
+    JsonNode          cal_json = ctx.results()["calibration"];
     std::vector<Test> tests;
     CsvTable          cal_table({"iteration",
                                  "bond_tensile_strength_Pa",
@@ -498,8 +490,9 @@ namespace rockfill::cases
                     "wall_clock_s",
                     "status"});
     CsvTable curves({"test", "class", "platen_displacement_m", "force_N"});
-    Json    &failed = ctx.results()["failed_tests"] = Json::array();
-    double   cpu_seconds                            = 0.0;
+    JsonNode failed = ctx.results()["failed_tests"];
+    failed.assign(Json::array());
+    double cpu_seconds = 0.0;
     for (const auto &t : tests)
       {
         const auto &r = t.result;
@@ -526,10 +519,10 @@ namespace rockfill::cases
         cpu_seconds += r.wall_seconds;
         if (status != 0)
           {
-            Json f = Json::object();
-            f.set("test", t.index);
-            f.set("d_m", r.d);
-            f.set("status", r.status);
+            Json f      = Json::object();
+            f["test"]   = (t.index);
+            f["d_m"]    = (r.d);
+            f["status"] = (r.status);
             failed.push(f);
           }
       }
@@ -537,7 +530,7 @@ namespace rockfill::cases
     ctx.output.write("curves.csv", [&](std::ostream &o) { curves.write(o); });
 
     // --- statistics per class and pooled ------------------------------------
-    Json &stats = ctx.results()["statistics"];
+    JsonNode stats = ctx.results()["statistics"];
     stats.set("plotting_position", to_string(plotting_));
     stats.set("strength", "sigma_f = F_f/(h0 t), t = 1 m");
     CsvTable            survival({"class",
@@ -548,7 +541,8 @@ namespace rockfill::cases
                                   "lnln_inv_survival"});
     std::vector<double> class_d, class_s0;
     std::vector<double> pooled;
-    Json               &per_class = stats["classes"] = Json::array();
+    JsonNode            per_class = stats["classes"];
+    per_class.assign(Json::array());
     for (unsigned c = 0; c < classes_.size(); ++c)
       {
         std::vector<double> s, d;
@@ -559,17 +553,17 @@ namespace rockfill::cases
               d.push_back(t.result.d);
               pooled.push_back(t.result.sigma_f);
             }
-        Json j = Json::object();
-        j.set("class", classes_[c].label());
-        j.set("tests_ok", static_cast<unsigned>(s.size()));
+        Json j        = Json::object();
+        j["class"]    = (classes_[c].label());
+        j["tests_ok"] = (static_cast<unsigned>(s.size()));
         if (s.size() >= 3)
           {
-            const auto rep = weibull_report(s, plotting_);
-            j.set("statistics", report_json(rep));
-            double dm = 0.0;
+            const auto rep  = weibull_report(s, plotting_);
+            j["statistics"] = (report_json(rep));
+            double dm       = 0.0;
             for (const double v : d)
               dm += v / d.size();
-            j.set("mean_d_m", dm);
+            j["mean_d_m"] = (dm);
             class_d.push_back(dm);
             class_s0.push_back(rep.regression.sigma0);
             std::sort(s.begin(), s.end());
@@ -588,7 +582,7 @@ namespace rockfill::cases
           if (std::abs(p.d_min - classes_[c].d_min) < 1e-6 &&
               std::abs(p.d_max - classes_[c].d_max) < 1e-6)
             {
-              Json &pj = j["paper"];
+              JsonNode pj = JsonNode(j)["paper"];
               pj.set("sigma0_Pa", p.sigma0);
               pj.set("m", p.m);
               pj.set("D_30", p.d30);
@@ -598,8 +592,8 @@ namespace rockfill::cases
     if (pooled.size() >= 3)
       {
         const auto rep = weibull_report(pooled, plotting_);
-        Json      &pj  = stats["pooled"];
-        pj             = report_json(rep);
+        JsonNode   pj  = stats["pooled"];
+        pj.assign(report_json(rep));
         pj["paper"].set("sigma0_Pa", paper_pooled_sigma0);
         pj["paper"].set("m", paper_pooled_m);
         std::sort(pooled.begin(), pooled.end());
@@ -616,7 +610,7 @@ namespace rockfill::cases
         if (class_d.size() >= 2)
           {
             const auto se = size_effect(class_d, class_s0);
-            Json      &sj = stats["size_effect"];
+            JsonNode   sj = stats["size_effect"];
             sj.set("exponent", se.exponent);
             sj.set("exponent_95ci", Json::array());
             sj["exponent_95ci"].push(se.exponent_low);
@@ -754,14 +748,14 @@ namespace rockfill::cases
           ctx.summary["warnings"].push(msg);
       }
 
-    Json &counts = ctx.summary["counts"];
+    JsonNode counts = ctx.summary["counts"];
     counts.set("tests", static_cast<unsigned>(tests.size()));
     counts.set("tests_failed",
                static_cast<unsigned>(
                  std::count_if(tests.begin(), tests.end(), [](const Test &t) {
                    return t.result.status != "ok";
                  })));
-    Json &t = ctx.summary["timings_s"];
+    JsonNode t = ctx.summary["timings_s"];
     t.set("campaign_wall_clock",
           std::chrono::duration<double>(Clock::now() - t0).count());
     t.set("sum_of_test_times", cpu_seconds);

@@ -32,7 +32,7 @@ namespace rockfill::cases
   {
   public:
     void
-    declare_parameters(dealii::ParameterHandler &prm) const override;
+    declare_parameters(dealii::ParameterHandler &prm) override;
     void
     parse_parameters(dealii::ParameterHandler &prm) override;
     void
@@ -55,11 +55,16 @@ namespace rockfill::cases
     std::vector<Test>
     run_tests(bool keep_curves) const;
 
-    CrushingSetup          setup_;
-    std::vector<SizeClass> classes_;
-    unsigned               tests_per_class_ = 30;
-    unsigned               threads_         = 0;
-    PlottingPosition       plotting_        = PlottingPosition::mean_rank;
+    CrushingSetup            setup_;
+    std::vector<std::string> size_classes_  = {"0.0095-0.0191",
+                                               "0.0191-0.0254",
+                                               "0.0254-0.0381",
+                                               "0.0381-0.0504"};
+    std::string              plotting_name_ = "mean rank";
+    std::vector<SizeClass>   classes_;
+    unsigned                 tests_per_class_ = 30;
+    unsigned                 threads_         = 0;
+    PlottingPosition         plotting_        = PlottingPosition::mean_rank;
     // calibration
     bool      calibrate_ = false, calibrate_modulus_ = true;
     double    target_sigma0_ = 5.33e6, target_m_ = 2.43;

@@ -1,6 +1,8 @@
 // The `crushing` scene.
+#include <cases/io/csv.h>
 #include <cases/scenes/crushing/crushing_scene.h>
 
+#include <cases/input/parameter_binding.h>
 #include <cases/io/output_folder.h>
 #include <cases/io/plot.h>
 
@@ -9,24 +11,22 @@
 namespace rockfill::cases
 {
   void
-  CrushingScene::declare_parameters(dealii::ParameterHandler &prm) const
+  CrushingScene::declare_parameters(dealii::ParameterHandler &prm)
   {
-    CrushingSetup::declare(prm);
+    setup_.declare(prm);
     prm.enter_subsection("grain");
-    prm.declare_entry("diameter",
-                      "0.03",
-                      dealii::Patterns::Double(1e-4, 10.0),
-                      "Diameter d of the exo-disk the grain is built from (m)");
+    bind_parameter(prm,
+                   "diameter",
+                   diameter_,
+                   "Diameter d of the exo-disk the grain is built from (m)",
+                   dealii::Patterns::Double(1e-4, 10.0));
     prm.leave_subsection();
   }
 
   void
-  CrushingScene::parse_parameters(dealii::ParameterHandler &prm)
+  CrushingScene::parse_parameters(dealii::ParameterHandler &)
   {
-    setup_.parse(prm);
-    prm.enter_subsection("grain");
-    diameter_ = prm.get_double("diameter");
-    prm.leave_subsection();
+    setup_.check();
   }
 
   void
@@ -77,7 +77,7 @@ namespace rockfill::cases
         if (!make_plot(ctx.output, plot, msg))
           ctx.summary["warnings"].push(msg);
       }
-    Json &res = ctx.results();
+    JsonNode res = ctx.results();
     res.set("diameter_m", r.d);
     res.set("h0_m", r.h0);
     res.set("F_c_N", r.F_c);
@@ -88,7 +88,7 @@ namespace rockfill::cases
     res.set("largest_fragment_mass_fraction", r.largest_fragment);
     res.set("fragments", r.n_fragments);
     res.set("test_status", r.status);
-    Json &counts = ctx.summary["counts"];
+    JsonNode counts = ctx.summary["counts"];
     counts.set("clumps", r.n_clumps);
     counts.set("members", r.n_members);
     counts.set("bonds", r.n_bonds);

@@ -16,7 +16,7 @@ namespace rockfill::cases
   {
   public:
     void
-    declare_parameters(dealii::ParameterHandler &prm) const override;
+    declare_parameters(dealii::ParameterHandler &prm) override;
     void
     parse_parameters(dealii::ParameterHandler &prm) override;
     void

@@ -1,6 +1,8 @@
 // Single-particle crushing test (the source paper's §2.3, in 2D).
 #include <cases/scenes/crushing/crushing_test.h>
 
+#include <cases/input/parameter_binding.h>
+
 #include <cases/input/input_error.h>
 #include <cases/run/stop_signals.h>
 
@@ -20,84 +22,78 @@ namespace rockfill::cases
   void
   CrushingSetup::declare(ParameterHandler &prm)
   {
-    ContactParameters::declare(prm);
-    WallContactParameters::declare(prm, "platens", "member-platen contacts");
-    IntegrationParameters::declare(prm);
-    GrainSceneParameters::declare(prm);
+    contact.declare(prm);
+    platen.declare(prm, "platens", "member-platen contacts");
+    integration.declare(prm);
+    grains.declare(prm);
     prm.enter_subsection("crushing");
-    prm.declare_entry("density",
-                      "2500",
-                      Patterns::Double(1.0, 1e5),
-                      "Density of the grain (kg/m^3; the granite's 2400-2540)");
-    prm.declare_entry("platen speed",
-                      "0.0125",
-                      Patterns::Double(1e-9, 100.0),
-                      "Speed of the lower platen towards the upper one (m/s); "
-                      "slow enough to be quasi-static (see the rate study in "
-                      "the README)");
-    prm.declare_entry("load drop threshold",
-                      "0.05",
-                      Patterns::Double(1e-4, 1.0),
-                      "F_c: the running maximum of the force just before the "
-                      "force first falls below (1 - threshold) x that maximum");
-    prm.declare_entry("split fraction",
-                      "0.75",
-                      Patterns::Double(0.01, 0.999),
-                      "F_f: the largest force before the largest fragment "
-                      "holds less than this fraction of the grain mass");
-    prm.declare_entry("post failure travel",
-                      "0.5",
-                      Patterns::Double(0.0, 100.0),
-                      "The test stops when the platen has moved a further "
-                      "this fraction of its travel at the split");
-    prm.declare_entry("max strain",
-                      "0.05",
-                      Patterns::Double(1e-5, 0.9),
-                      "Platen travel / h0 at which a test without a major "
-                      "split gives up (status 'no split')");
-    prm.declare_entry("clump size mode",
-                      "relative",
-                      Patterns::Selection("relative|absolute"),
-                      "relative: clump size = clump size ratio x d (grains of "
-                      "all sizes alike); absolute: grains/clump size (m)");
-    prm.declare_entry("clump size ratio",
-                      "0.35",
-                      Patterns::Double(0.01, 1.0),
-                      "Clump size / grain diameter in relative mode (10 mm "
-                      "clumps in the paper's 28.6 mm mean oedometer grain)");
-    prm.declare_entry(
-      "curve interval",
-      "10",
-      Patterns::Integer(1, 10000000),
-      "Steps between two records of the force-displacement curve");
-    prm.declare_entry("orientation",
-                      "resting",
-                      Patterns::Selection("resting|random"),
-                      "resting: the grain lies on a face of its hexagonal "
-                      "packing (a lattice row on the lower platen), as a grain "
-                      "at rest under gravity does; random: a random angle");
+    bind_parameter(prm,
+                   "density",
+                   density,
+                   "Density of the grain (kg/m^3; the granite's 2400-2540)",
+                   Patterns::Double(1.0, 1e5));
+    bind_parameter(prm,
+                   "platen speed",
+                   platen_speed,
+                   "Speed of the lower platen towards the upper one (m/s); "
+                   "slow enough to be quasi-static (see the rate study in "
+                   "the README)",
+                   Patterns::Double(1e-9, 100.0));
+    bind_parameter(prm,
+                   "load drop threshold",
+                   load_drop,
+                   "F_c: the running maximum of the force just before the "
+                   "force first falls below (1 - threshold) x that maximum",
+                   Patterns::Double(1e-4, 1.0));
+    bind_parameter(prm,
+                   "split fraction",
+                   split_fraction,
+                   "F_f: the largest force before the largest fragment "
+                   "holds less than this fraction of the grain mass",
+                   Patterns::Double(0.01, 0.999));
+    bind_parameter(prm,
+                   "post failure travel",
+                   post_failure,
+                   "The test stops when the platen has moved a further "
+                   "this fraction of its travel at the split",
+                   Patterns::Double(0.0, 100.0));
+    bind_parameter(prm,
+                   "max strain",
+                   max_strain,
+                   "Platen travel / h0 at which a test without a major "
+                   "split gives up (status 'no split')",
+                   Patterns::Double(1e-5, 0.9));
+    bind_parameter(prm,
+                   "clump size mode",
+                   clump_size_mode,
+                   "relative: clump size = clump size ratio x d (grains of "
+                   "all sizes alike); absolute: grains/clump size (m)",
+                   Patterns::Selection("relative|absolute"));
+    bind_parameter(prm,
+                   "clump size ratio",
+                   clump_size_ratio,
+                   "Clump size / grain diameter in relative mode (10 mm "
+                   "clumps in the paper's 28.6 mm mean oedometer grain)",
+                   Patterns::Double(0.01, 1.0));
+    bind_parameter(prm,
+                   "curve interval",
+                   curve_interval,
+                   "Steps between two records of the force-displacement curve",
+                   Patterns::Integer(1, 10000000));
+    bind_parameter(prm,
+                   "orientation",
+                   orientation,
+                   "resting: the grain lies on a face of its hexagonal "
+                   "packing (a lattice row on the lower platen), as a grain "
+                   "at rest under gravity does; random: a random angle",
+                   Patterns::Selection("resting|random"));
     prm.leave_subsection();
   }
 
   void
-  CrushingSetup::parse(ParameterHandler &prm)
+  CrushingSetup::check()
   {
-    contact.parse(prm);
-    platen.parse(prm, "platens");
-    integration.parse(prm);
-    grains.parse(prm, true);
-    prm.enter_subsection("crushing");
-    density          = prm.get_double("density");
-    platen_speed     = prm.get_double("platen speed");
-    load_drop        = prm.get_double("load drop threshold");
-    split_fraction   = prm.get_double("split fraction");
-    post_failure     = prm.get_double("post failure travel");
-    max_strain       = prm.get_double("max strain");
-    clump_size_mode  = prm.get("clump size mode");
-    clump_size_ratio = prm.get_double("clump size ratio");
-    curve_interval   = prm.get_integer("curve interval");
-    orientation      = prm.get("orientation");
-    prm.leave_subsection();
+    grains.check(true);
   }
 
   namespace

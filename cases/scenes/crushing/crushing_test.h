@@ -53,10 +53,12 @@ namespace rockfill::cases
     unsigned              curve_interval = 10; ///< steps between curve records
     std::string           orientation    = "resting"; ///< resting | random
 
-    static void
-    declare(dealii::ParameterHandler &prm);
+    /// Declares and binds the subsections (the struct must outlive prm).
     void
-    parse(dealii::ParameterHandler &prm);
+    declare(dealii::ParameterHandler &prm);
+    /// After the values are set: derived values and cross-checks.
+    void
+    check();
   };
 
   /// What one test gave.

@@ -17,41 +17,30 @@ namespace rockfill::cases
     return -(rho_w * R * T / M_w) * std::log(rh);
   }
 
-  HumidityCalibration
-  HumidityCalibration::from_string(const std::string &text, const double T)
+  HumidityCalibration::HumidityCalibration(
+    const std::map<double, double> &points,
+    const double                    T)
+      : temperature_(T)
   {
-    HumidityCalibration c;
-    c.temperature_ = T;
-    std::stringstream s(text);
-    std::string       item;
-    while (std::getline(s, item, ','))
+    for (const auto &[rh_percent, v] : points)
       {
-        const auto colon = item.find(':');
-        try
+        if (!(rh_percent > 0.0 && rh_percent <= 100.0) || !(v > 0.0))
           {
-            if (colon == std::string::npos)
-              throw std::invalid_argument(item);
-            const double rh = std::stod(item.substr(0, colon)) / 100.0;
-            const double v  = std::stod(item.substr(colon + 1));
-            if (!(rh > 0.0 && rh <= 1.0) || !(v > 0.0))
-              throw std::invalid_argument(item);
-            c.points_.push_back({rh, v});
+            std::ostringstream m;
+            m << "humidity/calibration: '" << rh_percent << ":" << v
+              << "' is not 'RH%:value' with 0 < RH <= 100 and value > 0";
+            throw InputError(m.str());
           }
-        catch (const std::exception &)
-          {
-            throw InputError(
-              "humidity/calibration: '" + item +
-              "' is not 'RH%:value' with 0 < RH <= 100 and value > 0");
-          }
+        points_.push_back({rh_percent / 100.0, v});
       }
-    if (c.points_.empty())
+    if (points_.empty())
       throw InputError("humidity/calibration: no calibration point given");
-    std::sort(c.points_.begin(),
-              c.points_.end(),
+    // by suction: RH descending
+    std::sort(points_.begin(),
+              points_.end(),
               [](const Point &a, const Point &b) {
                 return a.relative_humidity > b.relative_humidity;
               });
-    return c;
   }
 
   double

@@ -2,6 +2,7 @@
 // calibrated for a humidity condition.
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -34,9 +35,10 @@ namespace rockfill::cases
       double value;             ///< the calibrated quantity
     };
 
-    /// Points as "RH%:value, RH%:value" (at least one).
-    static HumidityCalibration
-    from_string(const std::string &text, double temperature_K = 293.15);
+    /// Points RH% -> value (at least one; 0 < RH <= 100, value > 0:
+    /// InputError otherwise), as the scene's `humidity/calibration` map.
+    explicit HumidityCalibration(const std::map<double, double> &points,
+                                 double temperature_K = 293.15);
 
     /// The value at a relative humidity (fraction).
     double

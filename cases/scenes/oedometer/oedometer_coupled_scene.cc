@@ -1,6 +1,7 @@
 // The coupled oedometer: the rigid-wall scene's specimen and schedule in a
 // cell of four deformable FE bodies (issue "Coupling layer, the coupled
 // oedometer").
+#include <cases/input/parameter_binding.h>
 #include <cases/scenes/oedometer/oedometer_coupled_scene.h>
 
 #include <cases/input/input_error.h>
@@ -57,76 +58,81 @@ namespace rockfill::cases
   }
 
   void
-  OedometerCoupledScene::declare_parameters(ParameterHandler &prm) const
+  OedometerCoupledScene::declare_parameters(ParameterHandler &prm)
   {
     OedometerScene::declare_parameters(prm);
     prm.enter_subsection("fe walls");
-    prm.declare_entry(
-      "Young's modulus",
-      "200e9",
-      Patterns::Double(1e5, 1e13),
-      "E of the side walls, base and top platen (Pa; steel 200e9, "
-      "aluminium 70e9, PMMA 3e9)");
-    prm.declare_entry("Poisson's ratio",
-                      "0.3",
-                      Patterns::Double(0.0, 0.49),
-                      "nu of the FE bodies (plane strain)");
-    prm.declare_entry("side wall thickness",
-                      "0.02",
-                      Patterns::Double(1e-4, 10.0),
-                      "Thickness of each side wall (m)");
-    prm.declare_entry("base thickness",
-                      "0.02",
-                      Patterns::Double(1e-4, 10.0),
-                      "Thickness of the base (m)");
-    prm.declare_entry("platen thickness",
-                      "0.02",
-                      Patterns::Double(1e-4, 10.0),
-                      "Thickness of the top platen (m); it is driven by the "
-                      "servo at its back face");
-    prm.declare_entry(
-      "side wall supports",
-      "clamped ends",
-      Patterns::Selection("clamped ends|clamped base|back face"),
-      "clamped ends: each side wall is a plate held fully at its "
-      "bottom and top ends (bending); clamped base: a cantilever "
-      "held at its bottom end; back face: a liner held on its "
-      "outer face by a rigid frame (compression only)");
-    prm.declare_entry(
-      "base supports",
-      "back face",
-      Patterns::Selection("back face|clamped ends"),
-      "back face: the base rests on a rigid floor (held on its "
-      "lower face); clamped ends: a plate held at its two ends");
-    prm.declare_entry(
-      "element size",
-      "0.01",
-      Patterns::Double(1e-4, 10.0),
-      "Target cell size of the FE meshes before refinement (m); "
-      "at least one cell across each thickness");
-    prm.declare_entry(
+    bind_parameter(prm,
+                   "Young's modulus",
+                   ws_.youngs_modulus,
+                   "E of the side walls, base and top platen (Pa; steel 200e9, "
+                   "aluminium 70e9, PMMA 3e9)",
+                   Patterns::Double(1e5, 1e13));
+    bind_parameter(prm,
+                   "Poisson's ratio",
+                   ws_.poissons_ratio,
+                   "nu of the FE bodies (plane strain)",
+                   Patterns::Double(0.0, 0.49));
+    bind_parameter(prm,
+                   "side wall thickness",
+                   ws_.side_thickness,
+                   "Thickness of each side wall (m)",
+                   Patterns::Double(1e-4, 10.0));
+    bind_parameter(prm,
+                   "base thickness",
+                   ws_.base_thickness,
+                   "Thickness of the base (m)",
+                   Patterns::Double(1e-4, 10.0));
+    bind_parameter(prm,
+                   "platen thickness",
+                   ws_.platen_thickness,
+                   "Thickness of the top platen (m); it is driven by the "
+                   "servo at its back face",
+                   Patterns::Double(1e-4, 10.0));
+    bind_parameter(prm,
+                   "side wall supports",
+                   ws_.side_supports,
+                   "clamped ends: each side wall is a plate held fully at its "
+                   "bottom and top ends (bending); clamped base: a cantilever "
+                   "held at its bottom end; back face: a liner held on its "
+                   "outer face by a rigid frame (compression only)",
+                   Patterns::Selection("clamped ends|clamped base|back face"));
+    bind_parameter(prm,
+                   "base supports",
+                   ws_.base_supports,
+                   "back face: the base rests on a rigid floor (held on its "
+                   "lower face); clamped ends: a plate held at its two ends",
+                   Patterns::Selection("back face|clamped ends"));
+    bind_parameter(prm,
+                   "element size",
+                   ws_.element_size,
+                   "Target cell size of the FE meshes before refinement (m); "
+                   "at least one cell across each thickness",
+                   Patterns::Double(1e-4, 10.0));
+    bind_parameter(
+      prm,
       "global refinements",
-      "0",
-      Patterns::Integer(0, 6),
-      "Uniform refinements of the FE meshes (each halves the cell size)");
-    prm.declare_entry(
-      "finite element degree",
-      "2",
-      Patterns::Integer(1, 2),
-      "1 or 2 (Q1/Q2); the DEM sees one segment per face segment "
-      "(degree 1) or two (degree 2)");
+      ws_.refinements,
+      "Uniform refinements of the FE meshes (each halves the cell size)",
+      Patterns::Integer(0, 6));
+    bind_parameter(prm,
+                   "finite element degree",
+                   ws_.degree,
+                   "1 or 2 (Q1/Q2); the DEM sees one segment per face segment "
+                   "(degree 1) or two (degree 2)",
+                   Patterns::Integer(1, 2));
     prm.enter_subsection("Linear solver");
     fem::LinearSolverParameters::declare_parameters(prm);
     prm.leave_subsection();
     prm.leave_subsection();
     prm.enter_subsection("coupling");
     coupling::CouplingParameters::declare_parameters(prm);
-    prm.declare_entry(
-      "stage residual tolerance",
-      "1e-2",
-      Patterns::Double(1e-12, 1.0),
-      "A loading stage also waits until the relative coupling "
-      "residual |U~ - U|/|U~| of the last exchange is below this");
+    bind_parameter(prm,
+                   "stage residual tolerance",
+                   residual_tolerance_,
+                   "A loading stage also waits until the relative coupling "
+                   "residual |U~ - U|/|U~| of the last exchange is below this",
+                   Patterns::Double(1e-12, 1.0));
     prm.leave_subsection();
   }
 
@@ -136,16 +142,6 @@ namespace rockfill::cases
     ErrorList errors;
     errors.collect([&] { OedometerScene::parse_parameters(prm); });
     prm.enter_subsection("fe walls");
-    ws_.youngs_modulus   = prm.get_double("Young's modulus");
-    ws_.poissons_ratio   = prm.get_double("Poisson's ratio");
-    ws_.side_thickness   = prm.get_double("side wall thickness");
-    ws_.base_thickness   = prm.get_double("base thickness");
-    ws_.platen_thickness = prm.get_double("platen thickness");
-    ws_.side_supports    = prm.get("side wall supports");
-    ws_.base_supports    = prm.get("base supports");
-    ws_.element_size     = prm.get_double("element size");
-    ws_.refinements      = prm.get_integer("global refinements");
-    ws_.degree           = prm.get_integer("finite element degree");
     prm.enter_subsection("Linear solver");
     try
       {
@@ -166,7 +162,6 @@ namespace rockfill::cases
       {
         errors.add(std::string("coupling: ") + e.what());
       }
-    residual_tolerance_ = prm.get_double("stage residual tolerance");
     prm.leave_subsection();
     errors.throw_if_any();
   }
@@ -320,25 +315,25 @@ namespace rockfill::cases
         }
     });
 
-    // kept and written in finish(): a new key of the summary now would
-    // invalidate the references to it that the common run() holds
-    Json &cell = cell_json_;
-    cell       = Json::object();
+    // kept and written in finish()
+    cell_json_ = Json::object();
+    JsonNode cell(cell_json_);
     cell.set("type", "four FE bodies (deal.II, plane strain), coupled");
     cell.set("coupling", coupler_->description());
     cell.set("youngs_modulus_Pa", ws_.youngs_modulus);
     cell.set("poissons_ratio", ws_.poissons_ratio);
     cell.set("side_wall_supports", ws_.side_supports);
     cell.set("base_supports", ws_.base_supports);
-    Json &bj = cell["bodies"] = Json::array();
+    JsonNode bj = cell["bodies"];
+    bj.assign(Json::array());
     for (unsigned k = 0; k < bodies_.size(); ++k)
       {
-        Json j = Json::object();
-        j.set("name", body_p_[k].name);
-        j.set("thickness_m", body_p_[k].thickness_m());
-        j.set("dofs", static_cast<double>(bodies_[k]->n_dofs()));
-        j.set("facets", coupler_->wall(k).n_segments());
-        j.set("setup_s", bodies_[k]->statistics().setup_time_s);
+        Json j           = Json::object();
+        j["name"]        = (body_p_[k].name);
+        j["thickness_m"] = (body_p_[k].thickness_m());
+        j["dofs"]        = (static_cast<double>(bodies_[k]->n_dofs()));
+        j["facets"]      = (coupler_->wall(k).n_segments());
+        j["setup_s"]     = (bodies_[k]->statistics().setup_time_s);
         bj.push(j);
       }
 
@@ -447,7 +442,7 @@ namespace rockfill::cases
   OedometerCoupledScene::run_to_stress(
     const std::string                                     &name,
     const double                                           target,
-    const bool                                             progress,
+    const StageControl                                    &control,
     const std::function<void(dem::Simulation<2> &)>       &every_step,
     const std::function<bool(const dem::Simulation<2> &)> &wants_record)
   {
@@ -503,7 +498,7 @@ namespace rockfill::cases
                               stress_tolerance_,
                               ratio_tolerance_,
                               max_stage_duration_,
-                              progress,
+                              control,
                               every_step,
                               wants_record);
       }
@@ -700,10 +695,10 @@ namespace rockfill::cases
     ctx.output.write("platen_profiles.csv",
                      [&](std::ostream &o) { platen_profiles_.write(o); });
 
-    ctx.summary["cell"] = cell_json_;
-    const auto &st      = coupler_->statistics();
-    const auto  bal     = coupler_->support_balance();
-    Json       &c       = ctx.summary["coupling"];
+    ctx.summary["cell"].assign(cell_json_);
+    const auto &st  = coupler_->statistics();
+    const auto  bal = coupler_->support_balance();
+    JsonNode    c   = ctx.summary["coupling"];
     c.set("description", coupler_->description());
     c.set("exchange_interval", st.exchange_interval);
     c.set("relaxation", st.relaxation);
@@ -721,8 +716,8 @@ namespace rockfill::cases
     c.set("fe_solve_wall_clock_s", st.total_fe_solve_time_s);
 
     // key figures at the peak stage: the compliance study's table
-    Json  &r        = ctx.results();
-    double max_side = 0, max_platen = 0;
+    JsonNode r        = ctx.results();
+    double   max_side = 0, max_platen = 0;
     for (const auto &row : side_profiles_.rows())
       if (row[0] == peak_stage)
         max_side = std::max({max_side, row[3], row[4]});

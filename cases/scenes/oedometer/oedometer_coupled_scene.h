@@ -2,6 +2,7 @@
 // side walls, base and top platen as deformable FE bodies (deal.II).
 #pragma once
 
+#include <cases/io/csv.h>
 #include <cases/scenes/oedometer/oedometer_scene.h>
 
 #include <coupling/coupler.h>
@@ -67,7 +68,7 @@ namespace rockfill::cases
     }
 
     void
-    declare_parameters(dealii::ParameterHandler &prm) const override;
+    declare_parameters(dealii::ParameterHandler &prm) override;
     void
     parse_parameters(dealii::ParameterHandler &prm) override;
 
@@ -79,7 +80,7 @@ namespace rockfill::cases
     PipelineStage
     run_to_stress(const std::string                               &name,
                   double                                           target,
-                  bool                                             progress,
+                  const StageControl                              &control,
                   const std::function<void(dem::Simulation<2> &)> &every_step,
                   const std::function<bool(const dem::Simulation<2> &)>
                     &wants_record) override;

@@ -1,4 +1,5 @@
 // The rigid-wall oedometer (the source paper's §3.3-3.4).
+#include <cases/input/parameter_binding.h>
 #include <cases/scenes/oedometer/oedometer_scene.h>
 
 #include <dem/core/parallel.h>
@@ -38,34 +39,6 @@ namespace rockfill::cases
 
   namespace
   {
-    std::vector<double>
-    parse_list(const std::string &text,
-               const std::string &what,
-               ErrorList         &errors)
-    {
-      std::vector<double> v;
-      std::stringstream   s(text);
-      std::string         item;
-      while (std::getline(s, item, ','))
-        {
-          if (item.find_first_not_of(" \t") == std::string::npos)
-            continue;
-          try
-            {
-              std::size_t  used = 0;
-              const double x    = std::stod(item, &used);
-              if (item.find_first_not_of(" \t", used) != std::string::npos)
-                throw std::invalid_argument(item);
-              v.push_back(x);
-            }
-          catch (const std::exception &)
-            {
-              errors.add(what + ": '" + item + "' is not a number");
-            }
-        }
-      return v;
-    }
-
     /// The schedule's order: strictly rising to its peak (loading), then
     /// strictly falling (unloading); chain stresses are loading stages;
     /// the grains' area (each at least pi d_min^2/4) below the densest
@@ -144,146 +117,124 @@ namespace rockfill::cases
   } // namespace
 
   void
-  OedometerScene::declare_parameters(ParameterHandler &prm) const
+  OedometerScene::declare_parameters(ParameterHandler &prm)
   {
-    IntegrationParameters::declare(prm);
-    ContactParameters::declare(prm, "member-member contacts in the test");
-    WallContactParameters::declare(prm,
-                                   "walls",
-                                   "member-wall contacts in the test");
-    GrainSceneParameters::declare(prm);
-    SpecimenParameters::declare(prm);
+    integration_.declare(prm);
+    contact_.declare(prm, "member-member contacts in the test");
+    walls_.declare(prm, "walls", "member-wall contacts in the test");
+    grains_.declare(prm);
+    specimen_p_.declare(prm);
     prm.enter_subsection("humidity");
-    prm.declare_entry("relative humidity",
-                      "100",
-                      Patterns::Double(0.01, 100.0),
-                      "Relative humidity of the test (%); selects the bond "
-                      "stiffness calibrated for it (grains/bond ... stiffness "
-                      "is not used by this scene)");
-    prm.declare_entry("calibration",
-                      "100:0.95e8, 50:1.1e8",
-                      Patterns::Anything(),
-                      "Bond normal and shear stiffness (N/m per bond) at "
-                      "calibrated humidities, as RH%:stiffness (the paper's "
-                      "Table 4; higher suction, i.e. RH 50 %, taken as the "
-                      "stiffer). Other RH values are interpolated linearly in "
-                      "suction and refused outside the calibrated range");
-    prm.declare_entry("temperature",
-                      "293.15",
-                      Patterns::Double(200.0, 400.0),
-                      "Temperature of Kelvin's law (K)");
+    bind_parameter(
+      prm,
+      "relative humidity",
+      relative_humidity_percent_,
+      "Relative humidity of the test (%); selects the bond stiffness "
+      "calibrated for it (grains/bond ... stiffness is not used by this "
+      "scene)",
+      Patterns::Double(0.01, 100.0));
+    bind_parameter(
+      prm,
+      "calibration",
+      calibration_,
+      "Bond normal and shear stiffness (N/m per bond) at calibrated "
+      "humidities, as RH%:stiffness (the paper's Table 4; higher suction, "
+      "i.e. RH 50 %, taken as the stiffer). Other RH values are "
+      "interpolated linearly in suction and refused outside the "
+      "calibrated range",
+      Patterns::Map(Patterns::Double(), Patterns::Double(), 1));
+    bind_parameter(prm,
+                   "temperature",
+                   temperature_,
+                   "Temperature of Kelvin's law (K)",
+                   Patterns::Double(200.0, 400.0));
     prm.leave_subsection();
     prm.enter_subsection("loading");
-    prm.declare_entry(
+    bind_parameter(
+      prm,
       "stresses",
-      "1e5, 2e5, 3e5, 4e5, 5e5, 6e5, 7e5, 8e5, 9e5, 1e6, 9e5, 8e5, "
-      "7e5, 6e5, 5e5, 4e5, 3e5, 2e5, 1e5",
-      Patterns::Anything(),
-      "Target axial stresses of the stages (Pa), in order: ten "
-      "stages of 100 kPa to 1 MPa, then unloading");
-    prm.declare_entry(
+      stresses_,
+      "Target axial stresses of the stages (Pa), in order: ten stages of "
+      "100 kPa to 1 MPa, then unloading",
+      Patterns::List(Patterns::Double(), 1));
+    bind_parameter(
+      prm,
       "platens",
-      "both",
-      Patterns::Selection("both|top"),
-      "both: top and bottom platens move towards each other "
-      "(the bottom mirrors the servo-controlled top); top: only "
-      "the top platen moves");
-    prm.declare_entry("max speed",
-                      "0.01",
-                      Patterns::Double(1e-9, 100.0),
-                      "Speed cap of the platens (m/s; 0.01 in the paper after "
-                      "its rate study)");
-    prm.declare_entry("gain factor",
-                      "0.5",
-                      Patterns::Double(1e-6, 1.0),
-                      "Servo gain alpha: v = alpha (F_target - F)/(K dt)");
-    prm.declare_entry(
-      "density scaling",
-      "1",
-      Patterns::Double(1.0, 1e8),
-      "Inertial masses are this many times the real ones in "
-      "the test (1 = none; a speed knob for quasi-static tests, "
-      "see the error-against-run-time studies)");
-    prm.declare_entry("servo response time",
-                      "1e-4",
-                      Patterns::Double(0.0, 10.0),
-                      "First-order lag of the platen speed (s); 0 = the servo "
-                      "speed is applied at once");
-    prm.declare_entry(
-      "stress tolerance",
-      "0.01",
-      Patterns::Double(1e-6, 1.0),
-      "A stage holds until |stress/target - 1| is below this...");
-    prm.declare_entry("unbalanced ratio tolerance",
-                      "1e-3",
-                      Patterns::Double(1e-12, 1.0),
-                      "... and the unbalanced-force ratio is below this");
-    prm.declare_entry("max stage duration",
-                      "2.0",
-                      Patterns::Double(1e-6, 1e6),
-                      "Longest stage (simulated s); a stage ended by it is "
-                      "reported as not in equilibrium");
-    prm.declare_entry("chain stresses",
-                      "1e5, 5e5, 1e6",
-                      Patterns::Anything(),
-                      "Loading stages whose contact-force chains are plotted "
-                      "(Pa; the paper's Figure 7)");
-    prm.declare_entry("save specimen",
-                      "true",
-                      Patterns::Bool(),
-                      "Write the generated specimen to specimen.txt (read it "
-                      "back with specimen/source = file)");
+      platens_,
+      "both: top and bottom platens move towards each other (the bottom "
+      "mirrors the servo-controlled top); top: only the top platen moves",
+      Patterns::Selection("both|top"));
+    bind_parameter(prm,
+                   "max speed",
+                   max_speed_,
+                   "Speed cap of the platens (m/s; 0.01 in the paper after "
+                   "its rate study)",
+                   Patterns::Double(1e-9, 100.0));
+    bind_parameter(prm,
+                   "gain factor",
+                   gain_,
+                   "Servo gain alpha: v = alpha (F_target - F)/(K dt)",
+                   Patterns::Double(1e-6, 1.0));
+    bind_parameter(prm,
+                   "density scaling",
+                   density_scaling_,
+                   "Inertial masses are this many times the real ones in "
+                   "the test (1 = none; a speed knob for quasi-static tests, "
+                   "see the error-against-run-time studies)",
+                   Patterns::Double(1.0, 1e8));
+    bind_parameter(prm,
+                   "servo response time",
+                   servo_response_,
+                   "First-order lag of the platen speed (s); 0 = the servo "
+                   "speed is applied at once",
+                   Patterns::Double(0.0, 10.0));
+    bind_parameter(prm,
+                   "stress tolerance",
+                   stress_tolerance_,
+                   "A stage holds until |stress/target - 1| is below this...",
+                   Patterns::Double(1e-6, 1.0));
+    bind_parameter(prm,
+                   "unbalanced ratio tolerance",
+                   ratio_tolerance_,
+                   "... and the unbalanced-force ratio is below this",
+                   Patterns::Double(1e-12, 1.0));
+    bind_parameter(prm,
+                   "max stage duration",
+                   max_stage_duration_,
+                   "Longest stage (simulated s); a stage ended by it is "
+                   "reported as not in equilibrium",
+                   Patterns::Double(1e-6, 1e6));
+    bind_parameter(prm,
+                   "save specimen",
+                   save_specimen_,
+                   "Write the generated specimen to specimen.txt (read it "
+                   "back with specimen/source = file)",
+                   Patterns::Bool());
+    bind_parameter(
+      prm,
+      "chain stresses",
+      chain_stresses_,
+      "Loading stages whose contact-force chains are plotted (Pa; the "
+      "paper's Figure 7)",
+      Patterns::List(Patterns::Double()));
     prm.leave_subsection();
     prm.enter_subsection("recording");
-    prm.declare_entry("history interval",
-                      "1e-3",
-                      Patterns::Double(1e-9, 1e6),
-                      "Simulated time between history rows (s)");
+    bind_parameter(prm,
+                   "history interval",
+                   history_interval_,
+                   "Simulated time between history rows (s)",
+                   Patterns::Double(1e-9, 1e6));
     prm.leave_subsection();
   }
 
   void
-  OedometerScene::parse_parameters(ParameterHandler &prm)
+  OedometerScene::parse_parameters(ParameterHandler &)
   {
     ErrorList errors;
-    integration_.parse(prm);
-    contact_.parse(prm);
-    walls_.parse(prm, "walls");
-    errors.collect([&] { grains_.parse(prm, true); });
-    try
-      {
-        specimen_p_.parse(prm);
-      }
-    catch (const InputError &e)
-      {
-        for (const auto &l : e.lines())
-          errors.add(l);
-      }
-    prm.enter_subsection("humidity");
-    relative_humidity_ = prm.get_double("relative humidity") / 100.0;
-    calibration_text_  = prm.get("calibration");
-    temperature_       = prm.get_double("temperature");
-    prm.leave_subsection();
-    prm.enter_subsection("loading");
-    stresses_ = parse_list(prm.get("stresses"), "loading/stresses", errors);
-    chain_stresses_ =
-      parse_list(prm.get("chain stresses"), "loading/chain stresses", errors);
-    both_platens_       = prm.get("platens") == "both";
-    max_speed_          = prm.get_double("max speed");
-    gain_               = prm.get_double("gain factor");
-    servo_response_     = prm.get_double("servo response time");
-    density_scaling_    = prm.get_double("density scaling");
-    stress_tolerance_   = prm.get_double("stress tolerance");
-    ratio_tolerance_    = prm.get_double("unbalanced ratio tolerance");
-    max_stage_duration_ = prm.get_double("max stage duration");
-    save_specimen_      = prm.get_bool("save specimen");
-    prm.leave_subsection();
-    prm.enter_subsection("recording");
-    history_interval_ = prm.get_double("history interval");
-    prm.leave_subsection();
-
-    if (stresses_.empty())
-      errors.add("loading/stresses: no stage given");
+    errors.collect([&] { grains_.check(true); });
+    errors.collect([&] { specimen_p_.check(); });
+    both_platens_      = platens_ == "both";
+    relative_humidity_ = relative_humidity_percent_ / 100.0;
     check_schedule_and_specimen(stresses_,
                                 chain_stresses_,
                                 specimen_p_,
@@ -292,18 +243,11 @@ namespace rockfill::cases
       if (!(s > 0.0))
         errors.add("loading/stresses: " + std::to_string(s) +
                    " Pa is not positive");
-    try
-      {
-        const auto cal =
-          HumidityCalibration::from_string(calibration_text_, temperature_);
-        bond_stiffness_ = cal.value_at(relative_humidity_);
-        suction_        = kelvin_suction(relative_humidity_, temperature_);
-      }
-    catch (const InputError &e)
-      {
-        for (const auto &l : e.lines())
-          errors.add(l);
-      }
+    errors.collect([&] {
+      const auto cal  = HumidityCalibration(calibration_, temperature_);
+      bond_stiffness_ = cal.value_at(relative_humidity_);
+      suction_        = kelvin_suction(relative_humidity_, temperature_);
+    });
     specimen_p_.both_platens   = both_platens_;
     specimen_p_.servo_gain     = gain_;
     specimen_p_.servo_response = servo_response_;
@@ -322,7 +266,7 @@ namespace rockfill::cases
                                   integration_,
                                   info.directory,
                                   info.seed,
-                                  info.progress,
+                                  StageControl{info.progress, nullptr},
                                   specimen_);
       }
   }
@@ -385,7 +329,7 @@ namespace rockfill::cases
   OedometerScene::run_to_stress(
     const std::string                                     &name,
     const double                                           target,
-    const bool                                             progress,
+    const StageControl                                    &control,
     const std::function<void(dem::Simulation<2> &)>       &every_step,
     const std::function<bool(const dem::Simulation<2> &)> &wants_record)
   {
@@ -399,7 +343,7 @@ namespace rockfill::cases
                            stress_tolerance_,
                            ratio_tolerance_,
                            max_stage_duration_,
-                           progress,
+                           control,
                            every_step,
                            wants_record);
   }
@@ -452,9 +396,9 @@ namespace rockfill::cases
   void
   OedometerScene::run(RunContext &ctx)
   {
-    using Clock         = std::chrono::steady_clock;
-    Json &specimen_json = ctx.summary["specimen"];
-    auto &sim           = specimen_.sim;
+    using Clock            = std::chrono::steady_clock;
+    JsonNode specimen_json = ctx.summary["specimen"];
+    auto    &sim           = specimen_.sim;
 
     // --- run checkpoints
     // ------------------------------------------------------ The run's state
@@ -469,7 +413,7 @@ namespace rockfill::cases
     std::set<double> chains_left(chain_stresses_.begin(),
                                  chain_stresses_.end());
     double           next_record = 0.0, e0 = 0.0;
-    Checkpointing   *ckpt            = Checkpointing::active();
+    Checkpointing   *ckpt            = ctx.checkpoints;
     auto             serialize_state = [&](auto &ar) {
       ar &run_phase_ &run_stage_ &next_record &e0 &chains_left;
       ar &h0_ &exo_area_ &member_area_            &broken_at_start_;
@@ -575,23 +519,24 @@ namespace rockfill::cases
                                                integration_,
                                                info_.directory,
                                                info_.seed,
-                                               ctx.info.progress,
+                                               ctx.control(),
                                                specimen_);
             enable_checkpoints();
             pipeline_.push_back(
-              cycle_specimen_grains(specimen_p_, ctx.info.progress, specimen_));
+              cycle_specimen_grains(specimen_p_, ctx.control(), specimen_));
             if (ckpt)
               ckpt->writer = nullptr;
           }
-        Json &pl = specimen_json["pipeline"] = Json::array();
+        JsonNode pl = specimen_json["pipeline"];
+        pl.assign(Json::array());
         for (const auto &s : pipeline_)
           {
-            Json j = Json::object();
-            j.set("stage", s.name);
-            j.set("wall_clock_s", s.wall_seconds);
-            j.set("steps", s.steps);
-            j.set("criterion_met", s.criterion_met);
-            j.set("end", s.note);
+            Json j             = Json::object();
+            j["stage"]         = (s.name);
+            j["wall_clock_s"]  = (s.wall_seconds);
+            j["steps"]         = (s.steps);
+            j["criterion_met"] = (s.criterion_met);
+            j["end"]           = (s.note);
             pl.push(j);
             if (!s.criterion_met)
               ctx.summary["warnings"].push("specimen stage '" + s.name +
@@ -645,7 +590,7 @@ namespace rockfill::cases
                           (cell0.width_m * cell0.height_m - member_area_) /
                             member_area_);
         specimen_json.set("initial_height_m", h0_);
-        Json &hum = ctx.results()["humidity"];
+        JsonNode hum = ctx.results()["humidity"];
         hum.set("relative_humidity_percent", 100.0 * relative_humidity_);
         hum.set("suction_Pa", suction_);
         hum.set("bond_stiffness_N_per_m", bond_stiffness_);
@@ -655,12 +600,12 @@ namespace rockfill::cases
         snapshot();
         stages.add_row(measure(0, specimen_p_.prep_stress));
         on_stage_end(ctx, 0, specimen_p_.prep_stress);
-        ctx.summary["stages"] = Json::array();
-        next_record           = sim.time();
-        run_phase_            = 1;
-        run_stage_            = 0;
+        ctx.summary["stages"].assign(Json::array());
+        next_record = sim.time();
+        run_phase_  = 1;
+        run_stage_  = 0;
       } // run_phase_ == 0: preparation and test set-up
-    Json    &stage_json = ctx.summary["stages"];
+    JsonNode stage_json = ctx.summary["stages"];
     unsigned peak_stage = 0;
     double   peak       = 0.0;
     // the schedule before the stage to run (a resumed run starts later)
@@ -690,7 +635,7 @@ namespace rockfill::cases
         const auto st = run_to_stress(
           name,
           target,
-          ctx.info.progress,
+          ctx.control(),
           [&](dem::Simulation<2> &s) {
             history.add_row(measure(k + 1, target));
             next_record = s.time() + history_interval_;
@@ -717,20 +662,20 @@ namespace rockfill::cases
           }
         snapshot();
         on_stage_end(ctx, k + 1, target);
-        Json j = Json::object();
-        j.set("stage", k + 1);
-        j.set("target_stress_Pa", target);
-        j.set("top_stress_Pa", row[3]);
-        j.set("bottom_stress_Pa", row[4]);
-        j.set("axial_strain", row[5]);
-        j.set("void_ratio", row[6]);
-        j.set("K0", row[9]);
-        j.set("broken_bonds_percent", row[10]);
-        j.set("steps", st.steps);
-        j.set("simulated_s", sim.time());
-        j.set("wall_clock_s",
-              std::chrono::duration<double>(Clock::now() - t0).count());
-        j.set("equilibrium", st.criterion_met);
+        Json j                    = Json::object();
+        j["stage"]                = (k + 1);
+        j["target_stress_Pa"]     = (target);
+        j["top_stress_Pa"]        = (row[3]);
+        j["bottom_stress_Pa"]     = (row[4]);
+        j["axial_strain"]         = (row[5]);
+        j["void_ratio"]           = (row[6]);
+        j["K0"]                   = (row[9]);
+        j["broken_bonds_percent"] = (row[10]);
+        j["steps"]                = (st.steps);
+        j["simulated_s"]          = (sim.time());
+        j["wall_clock_s"] =
+          (std::chrono::duration<double>(Clock::now() - t0).count());
+        j["equilibrium"] = (st.criterion_met);
         if (!st.criterion_met)
           ctx.summary["warnings"].push(std::string(name) +
                                        " ended by its maximum duration before "
@@ -804,7 +749,7 @@ namespace rockfill::cases
       write_plots(ctx, history, stages, peak_stage);
     poll_out();
 
-    Json       &r        = ctx.results();
+    JsonNode    r        = ctx.results();
     const auto &rows     = stages.rows();
     const auto &peak_row = rows[peak_stage];
     r.set("initial_void_ratio", e0);
@@ -819,7 +764,7 @@ namespace rockfill::cases
           "irrecoverable compression beyond 100 kPa; 3.5 % of bonds "
           "broken at 1 MPa; inelastic unloading with breakage "
           "practically ceased; the wetter specimen more compressible");
-    Json &counts = ctx.summary["counts"];
+    JsonNode counts = ctx.summary["counts"];
     counts.set("grains", specimen_.n_grains());
     counts.set("clumps", sim.particles.n_bodies());
     counts.set("members", sim.particles.n_members());
@@ -827,10 +772,10 @@ namespace rockfill::cases
     counts.set("steps", sim.n_steps());
     counts.set("time_step_s", sim.time_step());
     counts.set("neighbor_list_builds", sim.neighbors().n_builds());
-    Json &prof = ctx.summary["step_profile_s"];
+    JsonNode prof = ctx.summary["step_profile_s"];
     for (unsigned k = 0; k < dem::StepProfile::n_phases; ++k)
       prof.set(dem::StepProfile::name(k), sim.profile().seconds[k]);
-    Json &tp = r["throughput"];
+    JsonNode tp = r["throughput"];
     tp.set("stage", "loading schedule (this process)");
     tp.set("members", sim.particles.n_members());
     tp.set("bonds", sim.bonds()->size());

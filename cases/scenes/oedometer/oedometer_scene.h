@@ -4,6 +4,7 @@
 
 #include <cases/input/dem_parameters.h>
 #include <cases/input/grain_parameters.h>
+#include <cases/io/csv.h>
 #include <cases/io/output_folder.h>
 #include <cases/scenes/oedometer/humidity.h>
 #include <cases/scenes/oedometer/specimen.h>
@@ -13,6 +14,7 @@
 
 #include <functional>
 #include <iosfwd>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -33,7 +35,7 @@ namespace rockfill::cases
   {
   public:
     void
-    declare_parameters(dealii::ParameterHandler &prm) const override;
+    declare_parameters(dealii::ParameterHandler &prm) override;
     void
     parse_parameters(dealii::ParameterHandler &prm) override;
     void
@@ -74,7 +76,7 @@ namespace rockfill::cases
     run_to_stress(
       const std::string                                     &name,
       double                                                 target,
-      bool                                                   progress,
+      const StageControl                                    &control,
       const std::function<void(dem::Simulation<2> &)>       &every_step,
       const std::function<bool(const dem::Simulation<2> &)> &wants_record);
     /// history columns after the common ones, and their values now
@@ -131,12 +133,33 @@ namespace rockfill::cases
     WallContactParameters walls_;
     GrainSceneParameters  grains_;
     SpecimenParameters    specimen_p_;
-    // humidity
-    double      relative_humidity_ = 1.0, temperature_ = 293.15;
-    std::string calibration_text_;
-    double      bond_stiffness_ = 0.0, suction_ = 0.0;
+    // humidity (RH % -> bond stiffness per bond, N/m)
+    double                   relative_humidity_percent_ = 100.0;
+    std::map<double, double> calibration_ = {{100.0, 0.95e8}, {50.0, 1.1e8}};
+    double                   relative_humidity_ = 1.0, temperature_ = 293.15;
+    double                   bond_stiffness_ = 0.0, suction_ = 0.0;
     // loading
-    std::vector<double> stresses_, chain_stresses_;
+    std::vector<double> stresses_       = {1e5,
+                                           2e5,
+                                           3e5,
+                                           4e5,
+                                           5e5,
+                                           6e5,
+                                           7e5,
+                                           8e5,
+                                           9e5,
+                                           1e6,
+                                           9e5,
+                                           8e5,
+                                           7e5,
+                                           6e5,
+                                           5e5,
+                                           4e5,
+                                           3e5,
+                                           2e5,
+                                           1e5};
+    std::vector<double> chain_stresses_ = {1e5, 5e5, 1e6};
+    std::string         platens_        = "both";
     bool                both_platens_ = true, save_specimen_ = true;
     double max_speed_ = 0.01, gain_ = 0.5, stress_tolerance_ = 0.01;
     double servo_response_ = 1e-4, density_scaling_ = 1.0;

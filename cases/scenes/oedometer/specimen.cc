@@ -1,4 +1,5 @@
 // Specimen generation (the source paper's §3.3), saving and loading.
+#include <cases/input/parameter_binding.h>
 #include <cases/scenes/oedometer/specimen.h>
 
 #include <cases/input/input_error.h>
@@ -51,203 +52,191 @@ namespace rockfill::cases
   SpecimenParameters::declare(ParameterHandler &prm)
   {
     prm.enter_subsection("specimen");
-    prm.declare_entry("source",
-                      "generate",
-                      Patterns::Selection("generate|file"),
-                      "generate: run the generation pipeline; file: read a "
-                      "specimen saved by an earlier run (specimen.txt)");
-    prm.declare_entry("file",
-                      "",
-                      Patterns::Anything(),
-                      "Saved specimen (source = file), relative to the scene "
-                      "file's folder");
-    prm.declare_entry("width",
-                      "0.5",
-                      Patterns::Double(1e-3, 100.0),
-                      "Cell width (m; the paper's 0.5 m)");
-    prm.declare_entry("height",
-                      "0.474",
-                      Patterns::Double(1e-3, 100.0),
-                      "Cell height before loading (m; the paper's 0.474 m)");
-    prm.declare_entry("number of grains",
-                      "317",
-                      Patterns::Integer(1, 1000000),
-                      "Number of grains (the paper's 317)");
-    prm.declare_entry("minimum diameter",
-                      "0.0191",
-                      Patterns::Double(1e-5, 10.0),
-                      "D_min of the grain-size distribution (m)");
-    prm.declare_entry("maximum diameter",
-                      "0.0381",
-                      Patterns::Double(1e-5, 10.0),
-                      "D_max of the grain-size distribution (m)");
-    prm.declare_entry("size distribution",
-                      "linear by mass",
-                      Patterns::Selection("linear by mass|uniform by number"),
-                      "linear by mass: mass passing grows linearly from D_min "
-                      "to D_max (number density ~ 1/D^2 for disks); uniform by "
-                      "number: D uniform in [D_min, D_max]");
-    prm.declare_entry("density",
-                      "2052",
-                      Patterns::Double(1.0, 1e5),
-                      "Grain density (kg/m^3; the paper's 2052)");
-    prm.declare_entry("placement size factor",
-                      "0.7",
-                      Patterns::Double(0.05, 1.0),
-                      "Exo-disks are placed at this fraction of their radius, "
-                      "then expanded");
-    prm.declare_entry(
-      "expansion duration",
-      "0.05",
-      Patterns::Double(1e-6, 1e3),
-      "Simulated time of the radius expansion (s): radii grow "
-      "as exp(g t) to full size, so that disk surfaces approach "
-      "at about (1 - factor) d / duration");
-    prm.declare_entry("preparation contact stiffness",
-                      "5e10",
-                      Patterns::Double(1.0, 1e16),
-                      "Normal contact stiffness during preparation (N/m; 100 "
-                      "times the specimen's 5e8 in the paper); no shear "
-                      "stiffness, no friction");
-    prm.declare_entry("preparation shear stiffness",
-                      "0",
-                      Patterns::Double(0.0, 1e16),
-                      "Shear contact stiffness during preparation (N/m; 0 in "
-                      "the paper)");
-    prm.declare_entry("preparation friction",
-                      "0",
-                      Patterns::Double(0.0, 10.0),
-                      "Contact friction during preparation (0 in the paper)");
-    prm.declare_entry(
-      "preparation damping ratio",
-      "0.3",
-      Patterns::Double(0.0, 0.99),
-      "Viscous normal damping ratio of the contacts during "
-      "preparation only (a numerical aid): with bonds 5000 "
-      "times softer than the contacts (9e6 against 5e10 N/m) "
-      "clumps rattle against their neighbours like impact "
-      "oscillators, which local damping hardly damps (measured: "
-      "unbalanced forces 100 times a clump's weight after 0.2 s)");
-    prm.declare_entry(
-      "preparation density scaling",
-      "1",
-      Patterns::Double(1.0, 1e8),
-      "Inertial masses are this many times the real ones while "
-      "the grains are cycled at the preparation stress (density "
-      "scaling: the time step grows by its square root; gravity "
-      "keeps the real masses). 1 = none, the default: the "
-      "grain cycling is not quasi-static. The dropped grains "
-      "settle under gravity, which with scaled masses takes "
-      "sqrt(factor) times longer, and a platen at the "
-      "preparation speed v drives a stress wave rho c v that "
-      "grows by sqrt(factor) (c = sqrt(M/rho), M the "
-      "constrained modulus; loading/density scaling has the "
-      "same argument). Measured on cases/oedometer_small.prm, "
-      "seeds 7-10, first stage to 100 kPa: at 100 the cycling "
-      "ends at its maximum duration with a grain coordination "
-      "of 1.7-2.4 and the bottom platen at 0.8-4 times the top "
-      "one's stress, and the test's first stage then "
-      "collapses the specimen by 1.4-3.8 %; at 1, coordination "
-      "2.9-4.1 and 0.02-0.5 %, for ten times the cycling's "
-      "steps (README, Oedometer). "
-      "The exo-disk stages are never scaled");
-    prm.declare_entry(
-      "preparation platen stiffness",
-      "5e8",
-      Patterns::Double(1.0, 1e16),
-      "Normal stiffness of the platens during preparation (N/m)");
-    prm.declare_entry(
-      "preparation lateral wall stiffness",
-      "5e7",
-      Patterns::Double(1.0, 1e16),
-      "Normal stiffness of the lateral walls during preparation "
-      "(N/m; ten times softer in the paper)");
-    prm.declare_entry("preparation bond stiffness",
-                      "9e6",
-                      Patterns::Double(1e-6, 1e16),
-                      "Bond normal and shear stiffness during preparation (N/m "
-                      "per bond; the paper's 9e6)");
-    prm.declare_entry(
-      "preparation bond strength",
-      "1e9",
-      Patterns::Double(1.0, 1e16),
-      "Bond strengths during preparation (Pa; the paper's 1e9)");
-    prm.declare_entry("preparation stress",
-                      "5e3",
-                      Patterns::Double(0.0, 1e9),
-                      "Axial stress of the last preparation equilibrium (Pa)");
-    prm.declare_entry("stress tolerance",
-                      "0.05",
-                      Patterns::Double(1e-6, 1.0),
-                      "Relative tolerance on the preparation stress");
-    prm.declare_entry(
-      "unbalanced ratio tolerance",
-      "1e-2",
-      Patterns::Double(1e-12, 1.0),
-      "Equilibrium of the preparation stages: mean unbalanced "
-      "force / mean force of the contacts and bonds. With the "
-      "paper's frictionless, shear-free preparation contacts the "
-      "packing keeps rearranging slowly (measured: 30 exo-disks "
-      "stay near 0.02-0.1 for 1 s), so this is looser than the "
-      "test's");
-    prm.declare_entry(
-      "max duration",
-      "0.5",
-      Patterns::Double(1e-6, 1e6),
-      "Longest cycling stage (simulated s); reported when reached");
-    prm.declare_entry(
-      "drop grains",
-      "true",
-      Patterns::Bool(),
-      "When the grains replace the exo-disks they are moved "
-      "straight down, lowest first, until each touches the "
-      "floor or a grain already down (no dynamics): the members "
-      "fill about 76 % of an exo-disk, so no two grains touch "
-      "and the packing would otherwise collapse about 15 % of "
-      "its height under the speed-capped servo (measured on the "
-      "paper-scale specimen: the grain cycling did not reach "
-      "equilibrium in the maximum duration)");
-    prm.declare_entry(
-      "platen speed",
-      "0.1",
-      Patterns::Double(1e-9, 100.0),
-      "Speed cap of the servo-controlled platens in preparation "
-      "(m/s); the grains occupy less area than the exo-disks, "
-      "so the specimen settles when they replace them");
+    bind_parameter(prm,
+                   "source",
+                   source,
+                   "generate: run the generation pipeline; file: read a "
+                   "specimen saved by an earlier run (specimen.txt)",
+                   Patterns::Selection("generate|file"));
+    bind_parameter(prm,
+                   "file",
+                   file,
+                   "Saved specimen (source = file), relative to the scene "
+                   "file's folder",
+                   Patterns::Anything());
+    bind_parameter(prm,
+                   "width",
+                   width,
+                   "Cell width (m; the paper's 0.5 m)",
+                   Patterns::Double(1e-3, 100.0));
+    bind_parameter(prm,
+                   "height",
+                   height,
+                   "Cell height before loading (m; the paper's 0.474 m)",
+                   Patterns::Double(1e-3, 100.0));
+    bind_parameter(prm,
+                   "number of grains",
+                   n_grains,
+                   "Number of grains (the paper's 317)",
+                   Patterns::Integer(1, 1000000));
+    bind_parameter(prm,
+                   "minimum diameter",
+                   d_min,
+                   "D_min of the grain-size distribution (m)",
+                   Patterns::Double(1e-5, 10.0));
+    bind_parameter(prm,
+                   "maximum diameter",
+                   d_max,
+                   "D_max of the grain-size distribution (m)",
+                   Patterns::Double(1e-5, 10.0));
+    bind_parameter(prm,
+                   "size distribution",
+                   size_distribution,
+                   "linear by mass: mass passing grows linearly from D_min "
+                   "to D_max (number density ~ 1/D^2 for disks); uniform by "
+                   "number: D uniform in [D_min, D_max]",
+                   Patterns::Selection("linear by mass|uniform by number"));
+    bind_parameter(prm,
+                   "density",
+                   density,
+                   "Grain density (kg/m^3; the paper's 2052)",
+                   Patterns::Double(1.0, 1e5));
+    bind_parameter(prm,
+                   "placement size factor",
+                   placement_factor,
+                   "Exo-disks are placed at this fraction of their radius, "
+                   "then expanded",
+                   Patterns::Double(0.05, 1.0));
+    bind_parameter(prm,
+                   "expansion duration",
+                   expansion_duration,
+                   "Simulated time of the radius expansion (s): radii grow "
+                   "as exp(g t) to full size, so that disk surfaces approach "
+                   "at about (1 - factor) d / duration",
+                   Patterns::Double(1e-6, 1e3));
+    bind_parameter(prm,
+                   "preparation contact stiffness",
+                   prep_contact_kn,
+                   "Normal contact stiffness during preparation (N/m; 100 "
+                   "times the specimen's 5e8 in the paper); no shear "
+                   "stiffness, no friction",
+                   Patterns::Double(1.0, 1e16));
+    bind_parameter(prm,
+                   "preparation shear stiffness",
+                   prep_contact_ks,
+                   "Shear contact stiffness during preparation (N/m; 0 in "
+                   "the paper)",
+                   Patterns::Double(0.0, 1e16));
+    bind_parameter(prm,
+                   "preparation friction",
+                   prep_friction,
+                   "Contact friction during preparation (0 in the paper)",
+                   Patterns::Double(0.0, 10.0));
+    bind_parameter(prm,
+                   "preparation damping ratio",
+                   prep_damping,
+                   "Viscous normal damping ratio of the contacts during "
+                   "preparation only (a numerical aid): with bonds 5000 "
+                   "times softer than the contacts (9e6 against 5e10 N/m) "
+                   "clumps rattle against their neighbours like impact "
+                   "oscillators, which local damping hardly damps (measured: "
+                   "unbalanced forces 100 times a clump's weight after 0.2 s)",
+                   Patterns::Double(0.0, 0.99));
+    bind_parameter(prm,
+                   "preparation density scaling",
+                   prep_density_scaling,
+                   "Inertial masses are this many times the real ones while "
+                   "the grains are cycled at the preparation stress (density "
+                   "scaling: the time step grows by its square root; gravity "
+                   "keeps the real masses). 1 = none, the default: the "
+                   "grain cycling is not quasi-static. The dropped grains "
+                   "settle under gravity, which with scaled masses takes "
+                   "sqrt(factor) times longer, and a platen at the "
+                   "preparation speed v drives a stress wave rho c v that "
+                   "grows by sqrt(factor) (c = sqrt(M/rho), M the "
+                   "constrained modulus; loading/density scaling has the "
+                   "same argument). Measured on cases/oedometer_small.prm, "
+                   "seeds 7-10, first stage to 100 kPa: at 100 the cycling "
+                   "ends at its maximum duration with a grain coordination "
+                   "of 1.7-2.4 and the bottom platen at 0.8-4 times the top "
+                   "one's stress, and the test's first stage then "
+                   "collapses the specimen by 1.4-3.8 %; at 1, coordination "
+                   "2.9-4.1 and 0.02-0.5 %, for ten times the cycling's "
+                   "steps (README, Oedometer). "
+                   "The exo-disk stages are never scaled",
+                   Patterns::Double(1.0, 1e8));
+    bind_parameter(prm,
+                   "preparation platen stiffness",
+                   prep_wall_kn,
+                   "Normal stiffness of the platens during preparation (N/m)",
+                   Patterns::Double(1.0, 1e16));
+    bind_parameter(prm,
+                   "preparation lateral wall stiffness",
+                   prep_lateral_kn,
+                   "Normal stiffness of the lateral walls during preparation "
+                   "(N/m; ten times softer in the paper)",
+                   Patterns::Double(1.0, 1e16));
+    bind_parameter(prm,
+                   "preparation bond stiffness",
+                   prep_bond_k,
+                   "Bond normal and shear stiffness during preparation (N/m "
+                   "per bond; the paper's 9e6)",
+                   Patterns::Double(1e-6, 1e16));
+    bind_parameter(prm,
+                   "preparation bond strength",
+                   prep_bond_strength,
+                   "Bond strengths during preparation (Pa; the paper's 1e9)",
+                   Patterns::Double(1.0, 1e16));
+    bind_parameter(prm,
+                   "preparation stress",
+                   prep_stress,
+                   "Axial stress of the last preparation equilibrium (Pa)",
+                   Patterns::Double(0.0, 1e9));
+    bind_parameter(prm,
+                   "stress tolerance",
+                   stress_tolerance,
+                   "Relative tolerance on the preparation stress",
+                   Patterns::Double(1e-6, 1.0));
+    bind_parameter(prm,
+                   "unbalanced ratio tolerance",
+                   ratio_tolerance,
+                   "Equilibrium of the preparation stages: mean unbalanced "
+                   "force / mean force of the contacts and bonds. With the "
+                   "paper's frictionless, shear-free preparation contacts the "
+                   "packing keeps rearranging slowly (measured: 30 exo-disks "
+                   "stay near 0.02-0.1 for 1 s), so this is looser than the "
+                   "test's",
+                   Patterns::Double(1e-12, 1.0));
+    bind_parameter(prm,
+                   "max duration",
+                   max_duration,
+                   "Longest cycling stage (simulated s); reported when reached",
+                   Patterns::Double(1e-6, 1e6));
+    bind_parameter(prm,
+                   "drop grains",
+                   drop_grains,
+                   "When the grains replace the exo-disks they are moved "
+                   "straight down, lowest first, until each touches the "
+                   "floor or a grain already down (no dynamics): the members "
+                   "fill about 76 % of an exo-disk, so no two grains touch "
+                   "and the packing would otherwise collapse about 15 % of "
+                   "its height under the speed-capped servo (measured on the "
+                   "paper-scale specimen: the grain cycling did not reach "
+                   "equilibrium in the maximum duration)",
+                   Patterns::Bool());
+    bind_parameter(prm,
+                   "platen speed",
+                   platen_speed,
+                   "Speed cap of the servo-controlled platens in preparation "
+                   "(m/s); the grains occupy less area than the exo-disks, "
+                   "so the specimen settles when they replace them",
+                   Patterns::Double(1e-9, 100.0));
     prm.leave_subsection();
   }
 
   void
-  SpecimenParameters::parse(ParameterHandler &prm)
+  SpecimenParameters::check() const
   {
-    prm.enter_subsection("specimen");
-    source               = prm.get("source");
-    file                 = prm.get("file");
-    width                = prm.get_double("width");
-    height               = prm.get_double("height");
-    n_grains             = prm.get_integer("number of grains");
-    d_min                = prm.get_double("minimum diameter");
-    d_max                = prm.get_double("maximum diameter");
-    size_distribution    = prm.get("size distribution");
-    density              = prm.get_double("density");
-    placement_factor     = prm.get_double("placement size factor");
-    expansion_duration   = prm.get_double("expansion duration");
-    prep_contact_kn      = prm.get_double("preparation contact stiffness");
-    prep_contact_ks      = prm.get_double("preparation shear stiffness");
-    prep_friction        = prm.get_double("preparation friction");
-    prep_damping         = prm.get_double("preparation damping ratio");
-    prep_density_scaling = prm.get_double("preparation density scaling");
-    prep_wall_kn         = prm.get_double("preparation platen stiffness");
-    prep_lateral_kn      = prm.get_double("preparation lateral wall stiffness");
-    prep_bond_k          = prm.get_double("preparation bond stiffness");
-    prep_bond_strength   = prm.get_double("preparation bond strength");
-    prep_stress          = prm.get_double("preparation stress");
-    stress_tolerance     = prm.get_double("stress tolerance");
-    ratio_tolerance      = prm.get_double("unbalanced ratio tolerance");
-    max_duration         = prm.get_double("max duration");
-    platen_speed         = prm.get_double("platen speed");
-    drop_grains          = prm.get_bool("drop grains");
-    prm.leave_subsection();
     ErrorList e;
     if (d_min > d_max)
       e.add(
@@ -296,7 +285,7 @@ namespace rockfill::cases
                   const double                                     stol,
                   const double                                     rtol,
                   const double                                     max_duration,
-                  const bool                                       progress,
+                  const StageControl                              &control,
                   const std::function<void(dem::Simulation<2> &)> &every_step,
                   const std::function<bool(const dem::Simulation<2> &)> &wants)
   {
@@ -340,7 +329,7 @@ namespace rockfill::cases
                           stol,
                           rtol,
                           max_duration,
-                          progress,
+                          control,
                           every_step,
                           wants);
   }
@@ -389,7 +378,7 @@ namespace rockfill::cases
                        const IntegrationParameters &integration,
                        const std::string           &directory,
                        const std::uint64_t          seed,
-                       const bool                   progress,
+                       const StageControl          &control,
                        Specimen                    &sp)
   {
     std::vector<PipelineStage> stages;
@@ -408,7 +397,7 @@ namespace rockfill::cases
            0,
            true,
            ""});
-        report(stages.back(), progress);
+        report(stages.back(), control.progress);
         return stages;
       }
 
@@ -457,7 +446,7 @@ namespace rockfill::cases
        0,
        true,
        ""});
-    report(stages.back(), progress);
+    report(stages.back(), control.progress);
 
     // --- 2. radius expansion: r(t) = r_final f0 exp(g t), g = -ln(f0)/T ------
     t0               = Clock::now();
@@ -492,7 +481,7 @@ namespace rockfill::cases
                       exo.n_steps() - n0,
                       true,
                       ""});
-    report(stages.back(), progress);
+    report(stages.back(), control.progress);
 
     // --- 3. the top platen onto the specimen, cycling to equilibrium at the
     //        preparation stress with the preparation properties (density
@@ -514,9 +503,9 @@ namespace rockfill::cases
           },
           [](const dem::Simulation<2> &) { return false; },
           [](dem::Simulation<2> &) {},
-          progress);
+          control);
         stages.push_back(PipelineStage::of(out));
-        report(stages.back(), progress);
+        report(stages.back(), control.progress);
       }
 
     {
@@ -542,9 +531,9 @@ namespace rockfill::cases
                                 p.stress_tolerance,
                                 p.ratio_tolerance,
                                 p.max_duration,
-                                progress);
+                                control);
       stages.push_back(st);
-      report(stages.back(), progress);
+      report(stages.back(), control.progress);
     }
 
     // --- 4. every exo-disk becomes a grain
@@ -655,14 +644,14 @@ namespace rockfill::cases
        0,
        true,
        ""});
-    report(stages.back(), progress);
+    report(stages.back(), control.progress);
 
     return stages;
   }
 
   PipelineStage
   cycle_specimen_grains(const SpecimenParameters &p,
-                        const bool                progress,
+                        const StageControl       &control,
                         Specimen                 &sp)
   {
     dem::Simulation<2>        &sim = sp.sim;
@@ -679,8 +668,8 @@ namespace rockfill::cases
                                      p.stress_tolerance,
                                      p.ratio_tolerance,
                                      p.max_duration,
-                                     progress));
-    report(stages.back(), progress);
+                                     control));
+    report(stages.back(), control.progress);
     sp.bonds_broken_in_preparation = sim.bonds()->n_broken();
     return stages.back();
   }
@@ -691,13 +680,13 @@ namespace rockfill::cases
                 const IntegrationParameters &integration,
                 const std::string           &directory,
                 const std::uint64_t          seed,
-                const bool                   progress,
+                const StageControl          &control,
                 Specimen                    &sp)
   {
     auto stages = make_specimen_grains(
-      p, gparams, integration, directory, seed, progress, sp);
+      p, gparams, integration, directory, seed, control, sp);
     if (p.source == "generate")
-      stages.push_back(cycle_specimen_grains(p, progress, sp));
+      stages.push_back(cycle_specimen_grains(p, control, sp));
     return stages;
   }
 

@@ -2,6 +2,8 @@
 // generation pipeline (the source paper's §3.3), saving and loading.
 #pragma once
 
+#include <cases/run/stage_control.h>
+
 #include <cases/input/dem_parameters.h>
 #include <cases/input/grain_parameters.h>
 #include <cases/run/stage_runner.h>
@@ -94,8 +96,8 @@ namespace rockfill::cases
     double prep_contact_kn      = 5e10;
     double prep_contact_ks      = 0.0;
     double prep_friction        = 0.0;
-    double prep_damping         = 0.3;   ///< viscous normal damping ratio
-    double prep_density_scaling = 100.0; ///< inertial mass factor
+    double prep_damping         = 0.3; ///< viscous normal damping ratio
+    double prep_density_scaling = 1.0; ///< inertial mass factor
     double prep_wall_kn         = 5e8;
     double prep_lateral_kn      = 5e7;
     double prep_bond_k          = 9e6; ///< per bond, N/m
@@ -109,10 +111,13 @@ namespace rockfill::cases
     double servo_gain           = 0.5;
     double servo_response       = 1e-4; ///< s, lag of the servo speed
 
-    static void
-    declare(dealii::ParameterHandler &prm);
+    /// Declares and binds subsection `specimen` (the struct must outlive
+    /// prm).
     void
-    parse(dealii::ParameterHandler &prm);
+    declare(dealii::ParameterHandler &prm);
+    /// After the values are set: cross-checks (InputError).
+    void
+    check() const;
   };
 
   /// One stage of the generation, as reported.
@@ -143,7 +148,7 @@ namespace rockfill::cases
                 const IntegrationParameters &integration,
                 const std::string           &scene_directory,
                 std::uint64_t                seed,
-                bool                         progress,
+                const StageControl          &control,
                 Specimen                    &specimen);
 
   /// make_specimen() without its last stage (the grains built, not yet
@@ -154,14 +159,14 @@ namespace rockfill::cases
                        const IntegrationParameters &integration,
                        const std::string           &scene_directory,
                        std::uint64_t                seed,
-                       bool                         progress,
+                       const StageControl          &control,
                        Specimen                    &specimen);
 
   /// The last stage of make_specimen() (source = generate): cycling the
   /// grains to equilibrium at the preparation stress.
   PipelineStage
   cycle_specimen_grains(const SpecimenParameters &p,
-                        bool                      progress,
+                        const StageControl       &control,
                         Specimen                 &specimen);
 
   /// The four cell walls with a contact law (counter-clockwise, normals in).
@@ -195,7 +200,7 @@ namespace rockfill::cases
     double                                                 stress_tolerance,
     double                                                 ratio_tolerance,
     double                                                 max_duration,
-    bool                                                   progress,
+    const StageControl                                    &control,
     const std::function<void(dem::Simulation<2> &)>       &every_step   = {},
     const std::function<bool(const dem::Simulation<2> &)> &wants_record = {});
 } // namespace rockfill::cases

@@ -58,17 +58,14 @@ namespace
     return t;
   }
 
-  /// `rockfill ARGS` with ROCKFILL_TEST_SIGTERM = `trigger` (test-only:
-  /// raise SIGTERM at that point).
+  /// `rockfill ARGS` with SIGTERM raised at `trigger` (poll:N, held:N,
+  /// output:NAME), injected by the tests' driver (run/stop_trigger_driver.cc).
   CommandResult
   run_with_trigger(const std::string &args,
                    const std::string &trigger,
                    const TempDir     &cwd)
   {
-    setenv("ROCKFILL_TEST_SIGTERM", trigger.c_str(), 1);
-    auto r = run_rockfill(args, cwd);
-    unsetenv("ROCKFILL_TEST_SIGTERM");
-    return r;
+    return run_program(ROCKFILL_STOP_TRIGGER, "'" + trigger + "' " + args, cwd);
   }
 
   /// The result files (CSV, VTU, PVD) of a folder and their contents.
@@ -447,7 +444,7 @@ TEST_CASE("resume: bad uses are refused with exit status 2",
   CHECK(r.err.find("is not a rockfill run checkpoint") != std::string::npos);
   fs::create_directory(dir / "cut");
   dir.write("cut/checkpoint.ckpt",
-            std::string("rockfill-run-checkpoint 1\n") +
+            std::string("rockfill-run-checkpoint 2\n") +
               std::string("\x16\0\0\0\0\0\0\0serial", 14));
   r = run_rockfill("resume cut", dir);
   CHECK(r.status == 2);

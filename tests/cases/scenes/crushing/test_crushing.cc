@@ -29,14 +29,19 @@ namespace
   CrushingSetup
   shipped_setup()
   {
+    // the setup's fields are bound to the parameters (and outlive prm)
+    CrushingSetup            s;
+    CommonParameters         common;
     dealii::ParameterHandler prm;
-    declare_common_parameters(prm);
-    CrushingScene().declare_parameters(prm);
+    common.declare(prm);
+    s.declare(prm);
+    prm.enter_subsection("grain");
+    prm.declare_entry("diameter", "0.03"); // CrushingScene's own subsection
+    prm.leave_subsection();
     apply_assignments(prm,
                       read_scene_file(ROCKFILL_SOURCE_DIR
                                       "/cases/crushing.prm"));
-    CrushingSetup s;
-    s.parse(prm);
+    s.check();
     return s;
   }
 } // namespace

@@ -171,7 +171,8 @@ TEST_CASE("oedometer generation: counts are consistent and the void ratio "
   g.enabled = true;
   cases::IntegrationParameters in;
   cases::Specimen              sp;
-  const auto stages = cases::make_specimen(p, g, in, "", 3, false, sp);
+  const auto                   stages = cases::make_specimen(
+    p, g, in, "", 3, cases::StageControl{false, nullptr}, sp);
   REQUIRE(stages.size() >= 5);
   const auto &sim = sp.sim;
   const auto &pt  = sim.particles;
@@ -267,8 +268,18 @@ TEST_CASE("oedometer: a servo stage on unbonded disks reaches each target "
   const double stol = 0.01;
   for (const double target : {5e3, 2e4, 1e5})
     {
-      const auto st = cases::cycle_to_stress(
-        sim, "servo", target, true, 0.5, 0.05, 1e-4, stol, 1e-2, 0.5, false);
+      const auto st =
+        cases::cycle_to_stress(sim,
+                               "servo",
+                               target,
+                               true,
+                               0.5,
+                               0.05,
+                               1e-4,
+                               stol,
+                               1e-2,
+                               0.5,
+                               cases::StageControl{false, nullptr});
       INFO("target " << target << " Pa: " << st.note);
       CHECK(st.criterion_met);
       const auto &top = sim.walls[cases::top_wall];

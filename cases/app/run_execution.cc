@@ -1,0 +1,162 @@
+// Running a prepared scene: status, summary.json, resources, file list.
+#include <cases/app/run_execution.h>
+
+#include <cases/run/stop_signals.h>
+
+#include <dem/core/parallel.h>
+#include <dem/solver/simulation.h>
+
+#include <mpi.h>
+#include <sys/resource.h>
+#ifdef ROCKFILL_WITH_COUPLING
+#include <petscsys.h>
+#endif
+
+#include <filesystem>
+#include <iostream>
+
+namespace rockfill::cases
+{
+  namespace
+  {
+    void
+    write_summary(OutputFolder &folder, const Json &summary)
+    {
+      folder.write("summary.json",
+                   [&](std::ostream &out) { out << summary.dump(2) << "\n"; });
+    }
+
+    /// threads, peak memory, whether MPI and PETSc were started, the build
+    void
+    record_resources(JsonNode res)
+    {
+      res.set("threads", dem::n_threads());
+      struct rusage ru;
+      // getrusage: ru_maxrss in KiB on Linux
+      if (getrusage(RUSAGE_SELF, &ru) == 0)
+        res.set("peak_memory_MB", static_cast<double>(ru.ru_maxrss) / 1024.0);
+      // only the coupled scene starts MPI (or an mpirun launch) and PETSc
+      int mpi = 0;
+      MPI_Initialized(&mpi);
+      res.set("mpi_initialised", mpi != 0);
+#ifdef ROCKFILL_WITH_COUPLING
+      res.set("petsc_initialised", PetscInitializeCalled == PETSC_TRUE);
+#else
+      res.set("petsc_initialised", false);
+#endif
+      JsonNode build = res["build"];
+      build.set("native", ROCKFILL_BUILD_NATIVE != 0);
+      build.set("coupling", ROCKFILL_BUILD_COUPLING != 0);
+    }
+
+    /// The run's outcome on stdout: status, reason, checkpoint, files.
+    void
+    report(const int            status,
+           const std::string   &reason,
+           const OutputFolder  &folder,
+           const Checkpointing *ckpt,
+           const std::string   &resume_command)
+    {
+      std::cout << "rockfill: run "
+                << (status == 0  ? "ok" :
+                    status > 128 ? "INTERRUPTED" :
+                                   "FAILED")
+                << "; results in " << folder.path() << "/\n";
+      if (status != 0)
+        std::cout << "rockfill: reason: " << reason << "\n";
+      if (status > 128 && ckpt && ckpt->n_written() > 0)
+        std::cout << "rockfill: checkpoint written; continue with: "
+                  << resume_command << "\n";
+      std::string plots, files;
+      for (const auto &f : folder.written())
+        {
+          if (f.size() > 4 && f.substr(f.size() - 4) == ".png")
+            plots += " " + f;
+          else if (f.find("_0") == std::string::npos &&
+                   f.substr(f.size() - 3) != ".gp")
+            files += " " + f;
+        }
+      std::cout << "rockfill: files:" << files << "\n";
+      if (!plots.empty())
+        std::cout << "rockfill: plots:" << plots << "\n";
+    }
+  } // namespace
+
+  int
+  execute_run(LoadedScene                                &s,
+              const SceneInfo                            &info,
+              OutputFolder                               &folder,
+              Json                                       &summary,
+              Checkpointing                              *ckpt,
+              const std::chrono::steady_clock::time_point t0,
+              const double                                prepare_s)
+  {
+    using Clock = std::chrono::steady_clock;
+    JsonNode          root(summary);
+    const std::string resume_command = "rockfill resume " + folder.path();
+    if (ckpt)
+      {
+        // each checkpoint is named in summary.json (still "running"): a run
+        // killed by SIGKILL can resume from the last one
+        if (!summary.contains("checkpoint"))
+          root.set("checkpoint", nullptr);
+        ckpt->on_written = [&, root]() {
+          JsonNode c = root["checkpoint"];
+          c.set("file", "checkpoint.ckpt");
+          c.set("written", ckpt->n_written());
+          c.set("resume", resume_command);
+          write_summary(folder, summary);
+        };
+      }
+    write_summary(folder, summary);
+
+    int         status = 0;
+    std::string reason;
+    RunContext  ctx{folder, root, info, ckpt};
+    install_stop_handlers();
+    try
+      {
+        s.scene->run(ctx);
+        root.set("status", "ok");
+      }
+    catch (const StopRequested &e)
+      {
+        reason = e.what();
+        root.set("status", "interrupted");
+        status = 128 + e.signal;
+      }
+    catch (const dem::SimulationError &e)
+      {
+        reason = e.what();
+        root.set("status", "failed");
+        status = 1;
+      }
+    catch (const std::exception &e)
+      {
+        reason = std::string("error: ") + e.what();
+        root.set("status", "failed");
+        status = 1;
+      }
+    if (status != 0)
+      root.set("reason", reason);
+    if (ckpt)
+      {
+        ckpt->on_written = nullptr;
+        if (status == 0)
+          {
+            // a finished run needs no checkpoint
+            std::error_code ec;
+            std::filesystem::remove(ckpt->path(), ec);
+            root.set("checkpoint", nullptr);
+          }
+      }
+    JsonNode t = root["timings_s"];
+    t.set("prepare", prepare_s);
+    t.set("total", std::chrono::duration<double>(Clock::now() - t0).count());
+    record_resources(root["resources"]);
+    write_summary(folder, summary);
+    if (!info.mpi_worker)
+      report(status, reason, folder, ckpt, resume_command);
+    return status;
+  }
+} // namespace rockfill::cases
