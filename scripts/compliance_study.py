@@ -24,8 +24,9 @@ Every variant is `rockfill run cases/oedometer_coupled_small.prm` with
 `--set` overrides (E, the side wall, base and platen thickness, the saved
 specimen, the schedule); walls softer than 1e10 Pa use Aitken relaxation
 (the plain staggered scheme diverges when the bed is stiffer than the
-wall; see the README's stable region). Only the Python standard library
-and gnuplot (for the plots) are used.
+wall; see the stable region in
+docs/measurements/2026-12-13-coupled-oedometer-studies.md). Only the
+Python standard library and gnuplot (for the plots) are used.
 """
 import argparse
 import csv
