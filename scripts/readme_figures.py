@@ -93,7 +93,7 @@ def main():
     mode.add_argument("--write", metavar="RESULTS_DIR")
     mode.add_argument("--check", metavar="RESULTS_DIR")
     ap.add_argument("--readme", default=os.path.join(
-        os.path.dirname(os.path.abspath(__file__)), "..", "README.md"))
+        os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "README.md"))
     a = ap.parse_args()
     results_dir = a.write or a.check
     try:
