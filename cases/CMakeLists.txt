@@ -44,7 +44,11 @@ add_library(rockfill_scenes STATIC
   scenes/crushing/crushing_scene.cc
   scenes/crushing/crushing_test.cc
   scenes/oedometer/humidity.cc
+  scenes/oedometer/oedometer_measurements.cc
+  scenes/oedometer/oedometer_outputs.cc
+  scenes/oedometer/oedometer_parameters.cc
   scenes/oedometer/oedometer_scene.cc
+  scenes/oedometer/rigid_cell.cc
   scenes/oedometer/specimen.cc
 )
 target_link_libraries(rockfill_scenes PUBLIC rockfill_cases_core)
@@ -65,7 +69,7 @@ target_link_libraries(rockfill_cases PUBLIC rockfill_scenes CLI11::CLI11)
 if(ROCKFILL_WITH_COUPLING)
   # only the coupled scene creates FE bodies or initialises MPI/PETSc
   add_library(rockfill_scenes_coupled STATIC
-    scenes/oedometer/oedometer_coupled_scene.cc
+    scenes/oedometer/fe_cell.cc
   )
   target_link_libraries(rockfill_scenes_coupled PUBLIC rockfill_scenes rockfill_coupling)
   target_link_libraries(rockfill_cases PUBLIC rockfill_scenes_coupled)

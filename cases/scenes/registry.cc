@@ -7,8 +7,9 @@
 #include <cases/scenes/crushing/crushing_campaign.h>
 #include <cases/scenes/crushing/crushing_scene.h>
 #include <cases/scenes/oedometer/oedometer_scene.h>
+#include <cases/scenes/oedometer/rigid_cell.h>
 #ifdef ROCKFILL_WITH_COUPLING
-#include <cases/scenes/oedometer/oedometer_coupled_scene.h>
+#include <cases/scenes/oedometer/fe_cell.h>
 #endif
 
 #include <functional>
@@ -25,6 +26,14 @@ namespace rockfill::cases
       return std::make_unique<S>();
     }
 
+    /// the oedometer scene with a cell of type C
+    template <class C>
+    std::unique_ptr<Scene>
+    make_oedometer()
+    {
+      return std::make_unique<OedometerScene>(std::make_unique<C>());
+    }
+
     /// `scene/type` -> the scene, in the order of the selection (the first
     /// is the default).
     const std::vector<std::pair<std::string, std::unique_ptr<Scene> (*)()>> &
@@ -36,9 +45,9 @@ namespace rockfill::cases
           {"box", make<BoxScene>},
           {"crushing", make<CrushingScene>},
           {"crushing campaign", make<CrushingCampaignScene>},
-          {"oedometer", make<OedometerScene>},
+          {"oedometer", make_oedometer<RigidCell>},
 #ifdef ROCKFILL_WITH_COUPLING
-          {"oedometer coupled", make<OedometerCoupledScene>},
+          {"oedometer coupled", make_oedometer<FeCell>},
 #endif
         };
       return r;

@@ -64,6 +64,59 @@ namespace rockfill::cases
                    "Saved specimen (source = file), relative to the scene "
                    "file's folder",
                    Patterns::Anything());
+    declare_grading(prm);
+    declare_preparation(prm);
+    bind_parameter(prm,
+                   "preparation stress",
+                   prep.stress,
+                   "Axial stress of the last preparation equilibrium (Pa)",
+                   Patterns::Double(0.0, 1e9));
+    bind_parameter(prm,
+                   "stress tolerance",
+                   prep.stress_tolerance,
+                   "Relative tolerance on the preparation stress",
+                   Patterns::Double(1e-6, 1.0));
+    bind_parameter(prm,
+                   "unbalanced ratio tolerance",
+                   prep.ratio_tolerance,
+                   "Equilibrium of the preparation stages: mean unbalanced "
+                   "force / mean force of the contacts and bonds. With the "
+                   "paper's frictionless, shear-free preparation contacts the "
+                   "packing keeps rearranging slowly (measured: 30 exo-disks "
+                   "stay near 0.02-0.1 for 1 s), so this is looser than the "
+                   "test's",
+                   Patterns::Double(1e-12, 1.0));
+    bind_parameter(prm,
+                   "max duration",
+                   prep.max_duration,
+                   "Longest cycling stage (simulated s); reported when reached",
+                   Patterns::Double(1e-6, 1e6));
+    bind_parameter(prm,
+                   "drop grains",
+                   drop_grains,
+                   "When the grains replace the exo-disks they are moved "
+                   "straight down, lowest first, until each touches the "
+                   "floor or a grain already down (no dynamics): the members "
+                   "fill about 76 % of an exo-disk, so no two grains touch "
+                   "and the packing would otherwise collapse about 15 % of "
+                   "its height under the speed-capped servo (measured on the "
+                   "paper-scale specimen: the grain cycling did not reach "
+                   "equilibrium in the maximum duration)",
+                   Patterns::Bool());
+    bind_parameter(prm,
+                   "platen speed",
+                   prep.platen_speed,
+                   "Speed cap of the servo-controlled platens in preparation "
+                   "(m/s); the grains occupy less area than the exo-disks, "
+                   "so the specimen settles when they replace them",
+                   Patterns::Double(1e-9, 100.0));
+    prm.leave_subsection();
+  }
+
+  /// the cell and the grains' sizes and density
+  void
+  SpecimenParameters::declare_grading(ParameterHandler &prm)
+  {
     bind_parameter(prm,
                    "width",
                    width,
@@ -114,27 +167,33 @@ namespace rockfill::cases
                    "as exp(g t) to full size, so that disk surfaces approach "
                    "at about (1 - factor) d / duration",
                    Patterns::Double(1e-6, 1e3));
+  }
+
+  /// the preparation's contact, wall and bond properties (Table 3)
+  void
+  SpecimenParameters::declare_preparation(ParameterHandler &prm)
+  {
     bind_parameter(prm,
                    "preparation contact stiffness",
-                   prep_contact_kn,
+                   prep.contact_kn,
                    "Normal contact stiffness during preparation (N/m; 100 "
                    "times the specimen's 5e8 in the paper); no shear "
                    "stiffness, no friction",
                    Patterns::Double(1.0, 1e16));
     bind_parameter(prm,
                    "preparation shear stiffness",
-                   prep_contact_ks,
+                   prep.contact_ks,
                    "Shear contact stiffness during preparation (N/m; 0 in "
                    "the paper)",
                    Patterns::Double(0.0, 1e16));
     bind_parameter(prm,
                    "preparation friction",
-                   prep_friction,
+                   prep.friction,
                    "Contact friction during preparation (0 in the paper)",
                    Patterns::Double(0.0, 10.0));
     bind_parameter(prm,
                    "preparation damping ratio",
-                   prep_damping,
+                   prep.damping,
                    "Viscous normal damping ratio of the contacts during "
                    "preparation only (a numerical aid): with bonds 5000 "
                    "times softer than the contacts (9e6 against 5e10 N/m) "
@@ -144,7 +203,7 @@ namespace rockfill::cases
                    Patterns::Double(0.0, 0.99));
     bind_parameter(prm,
                    "preparation density scaling",
-                   prep_density_scaling,
+                   prep.density_scaling,
                    "Inertial masses are this many times the real ones while "
                    "the grains are cycled at the preparation stress (density "
                    "scaling: the time step grows by its square root; gravity "
@@ -167,71 +226,26 @@ namespace rockfill::cases
                    Patterns::Double(1.0, 1e8));
     bind_parameter(prm,
                    "preparation platen stiffness",
-                   prep_wall_kn,
+                   prep.wall_kn,
                    "Normal stiffness of the platens during preparation (N/m)",
                    Patterns::Double(1.0, 1e16));
     bind_parameter(prm,
                    "preparation lateral wall stiffness",
-                   prep_lateral_kn,
+                   prep.lateral_kn,
                    "Normal stiffness of the lateral walls during preparation "
                    "(N/m; ten times softer in the paper)",
                    Patterns::Double(1.0, 1e16));
     bind_parameter(prm,
                    "preparation bond stiffness",
-                   prep_bond_k,
+                   prep.bond_k,
                    "Bond normal and shear stiffness during preparation (N/m "
                    "per bond; the paper's 9e6)",
                    Patterns::Double(1e-6, 1e16));
     bind_parameter(prm,
                    "preparation bond strength",
-                   prep_bond_strength,
+                   prep.bond_strength,
                    "Bond strengths during preparation (Pa; the paper's 1e9)",
                    Patterns::Double(1.0, 1e16));
-    bind_parameter(prm,
-                   "preparation stress",
-                   prep_stress,
-                   "Axial stress of the last preparation equilibrium (Pa)",
-                   Patterns::Double(0.0, 1e9));
-    bind_parameter(prm,
-                   "stress tolerance",
-                   stress_tolerance,
-                   "Relative tolerance on the preparation stress",
-                   Patterns::Double(1e-6, 1.0));
-    bind_parameter(prm,
-                   "unbalanced ratio tolerance",
-                   ratio_tolerance,
-                   "Equilibrium of the preparation stages: mean unbalanced "
-                   "force / mean force of the contacts and bonds. With the "
-                   "paper's frictionless, shear-free preparation contacts the "
-                   "packing keeps rearranging slowly (measured: 30 exo-disks "
-                   "stay near 0.02-0.1 for 1 s), so this is looser than the "
-                   "test's",
-                   Patterns::Double(1e-12, 1.0));
-    bind_parameter(prm,
-                   "max duration",
-                   max_duration,
-                   "Longest cycling stage (simulated s); reported when reached",
-                   Patterns::Double(1e-6, 1e6));
-    bind_parameter(prm,
-                   "drop grains",
-                   drop_grains,
-                   "When the grains replace the exo-disks they are moved "
-                   "straight down, lowest first, until each touches the "
-                   "floor or a grain already down (no dynamics): the members "
-                   "fill about 76 % of an exo-disk, so no two grains touch "
-                   "and the packing would otherwise collapse about 15 % of "
-                   "its height under the speed-capped servo (measured on the "
-                   "paper-scale specimen: the grain cycling did not reach "
-                   "equilibrium in the maximum duration)",
-                   Patterns::Bool());
-    bind_parameter(prm,
-                   "platen speed",
-                   platen_speed,
-                   "Speed cap of the servo-controlled platens in preparation "
-                   "(m/s); the grains occupy less area than the exo-disks, "
-                   "so the specimen settles when they replace them",
-                   Patterns::Double(1e-9, 100.0));
-    prm.leave_subsection();
   }
 
   void
@@ -372,85 +386,65 @@ namespace rockfill::cases
     }
   } // namespace
 
-  std::vector<PipelineStage>
-  make_specimen_grains(const SpecimenParameters    &p,
-                       const GrainSceneParameters  &gparams,
-                       const IntegrationParameters &integration,
-                       const std::string           &directory,
-                       const std::uint64_t          seed,
-                       const StageControl          &control,
-                       Specimen                    &sp)
+  namespace
   {
-    std::vector<PipelineStage> stages;
-    sp.density = p.density;
-    if (p.source == "file")
-      {
-        const auto  t0   = Clock::now();
-        std::string path = p.file;
-        if (!path.empty() && path[0] != '/' && !directory.empty())
-          path = directory + "/" + path;
-        Specimen::load(path, sp);
-        sp.sim.settings = integration.settings();
-        stages.push_back(
-          {"read specimen " + path,
-           std::chrono::duration<double>(Clock::now() - t0).count(),
-           0,
-           true,
-           ""});
-        report(stages.back(), control.progress);
-        return stages;
-      }
+    /// The record of a stage that began at t0.
+    PipelineStage
+    timed_stage(const std::string       &name,
+                const Clock::time_point &t0,
+                const unsigned long      steps = 0)
+    {
+      return {name,
+              std::chrono::duration<double>(Clock::now() - t0).count(),
+              steps,
+              true,
+              ""};
+    }
 
-    std::mt19937_64 rng(seed);
-    sp.width  = p.width;
-    sp.height = p.height;
+    /// 1. random exo-disks at `placement size factor` of their radii
+    void
+    place_exo_disks(const SpecimenParameters    &p,
+                    const IntegrationParameters &integration,
+                    const std::vector<double>   &radii,
+                    std::mt19937_64             &rng,
+                    dem::Simulation<2>          &exo)
+    {
+      std::vector<double> small;
+      for (const double r : radii)
+        small.push_back(p.placement_factor * r);
+      dem::Packing<2> pack;
+      try
+        {
+          pack = dem::random_placement(small,
+                                       dem::Vec<2>(0, 0),
+                                       dem::Vec<2>(p.width, p.height),
+                                       rng());
+        }
+      catch (const dem::PackingError &e)
+        {
+          throw InputError(
+            std::string("specimen: ") + e.what() +
+            " (lower specimen/placement size factor or the number of grains)");
+        }
+      for (std::size_t i = 0; i < pack.radii.size(); ++i)
+        exo.particles.add_disk(pack.centres[i], pack.radii[i], p.density);
+      set_cell_walls(
+        exo, p.width, p.height, p.prep.wall_kn, p.prep.lateral_kn, 0.0);
+      // no shear stiffness, no friction in the paper
+      dem::LinearContact &prep_law = exo.contact.linear();
+      prep_law.kn                  = p.prep.contact_kn;
+      prep_law.ks                  = p.prep.contact_ks;
+      prep_law.friction            = p.prep.friction;
+      prep_law.damping_n           = p.prep.damping;
+      exo.settings                 = integration.settings();
+      exo.initialise();
+    }
 
-    // --- 1. random exo-disks at reduced size ---------------------------------
-    auto                t0 = Clock::now();
-    std::vector<double> radii;
-    for (const double d : draw_diameters(p, rng))
-      radii.push_back(0.5 * d);
-    std::vector<double> small;
-    for (const double r : radii)
-      small.push_back(p.placement_factor * r);
-    dem::Packing<2> pack;
-    try
-      {
-        pack = dem::random_placement(small,
-                                     dem::Vec<2>(0, 0),
-                                     dem::Vec<2>(p.width, p.height),
-                                     rng());
-      }
-    catch (const dem::PackingError &e)
-      {
-        throw InputError(
-          std::string("specimen: ") + e.what() +
-          " (lower specimen/placement size factor or the number of grains)");
-      }
-    dem::Simulation<2> exo;
-    for (std::size_t i = 0; i < pack.radii.size(); ++i)
-      exo.particles.add_disk(pack.centres[i], pack.radii[i], p.density);
-    set_cell_walls(
-      exo, p.width, p.height, p.prep_wall_kn, p.prep_lateral_kn, 0.0);
-    // no shear stiffness, no friction in the paper
-    dem::LinearContact &prep_law = exo.contact.linear();
-    prep_law.kn                  = p.prep_contact_kn;
-    prep_law.ks                  = p.prep_contact_ks;
-    prep_law.friction            = p.prep_friction;
-    prep_law.damping_n           = p.prep_damping;
-    exo.settings                 = integration.settings();
-    exo.initialise();
-    stages.push_back(
-      {"place exo-disks (" + std::to_string(pack.radii.size()) + ")",
-       std::chrono::duration<double>(Clock::now() - t0).count(),
-       0,
-       true,
-       ""});
-    report(stages.back(), control.progress);
-
-    // --- 2. radius expansion: r(t) = r_final f0 exp(g t), g = -ln(f0)/T ------
-    t0               = Clock::now();
-    unsigned long n0 = exo.n_steps();
+    /// 2. radius expansion: r(t) = r_final f0 exp(g t), g = -ln(f0)/T
+    void
+    expand_radii(const SpecimenParameters  &p,
+                 const std::vector<double> &radii,
+                 dem::Simulation<2>        &exo)
     {
       const double g     = -std::log(p.placement_factor) / p.expansion_duration;
       const double start = exo.time();
@@ -476,39 +470,37 @@ namespace rockfill::cases
       exo.invalidate_neighbors();
       exo.properties_changed();
     }
-    stages.push_back({"radius expansion",
-                      std::chrono::duration<double>(Clock::now() - t0).count(),
-                      exo.n_steps() - n0,
-                      true,
-                      ""});
-    report(stages.back(), control.progress);
 
-    // --- 3. the top platen onto the specimen, cycling to equilibrium at the
-    //        preparation stress with the preparation properties (density
-    //        scaled: not during the expansion, whose growth is not slow) ----
-    // --- 3a. settling under gravity, platens still: a frictionless packing
-    //         driven by a servo keeps compacting (creep), so it first comes
-    //         to rest on its own weight (skipped without gravity) -------------
-    if (exo.settings.gravity.squaredNorm() > 0.0)
-      {
-        const auto out = run_stage(
-          exo,
-          "settle exo-disks under gravity",
-          StageLimits{p.max_duration, 0},
-          200,
-          "unbalanced ratio below tolerance",
-          [&](const dem::Simulation<2> &s) {
-            return s.diagnostics().n_contacts > 0 &&
-                   s.diagnostics().unbalanced_ratio < p.ratio_tolerance;
-          },
-          [](const dem::Simulation<2> &) { return false; },
-          [](dem::Simulation<2> &) {},
-          control);
-        stages.push_back(PipelineStage::of(out));
-        report(stages.back(), control.progress);
-      }
-
+    /// 3. the top platen onto the specimen, cycling to equilibrium at the
+    /// preparation stress with the preparation properties (density scaled:
+    /// not during the expansion, whose growth is not slow); first (3a)
+    /// settling under gravity, platens still: a frictionless packing
+    /// driven by a servo keeps compacting (creep), so it first comes to
+    /// rest on its own weight (skipped without gravity)
+    void
+    settle_and_cycle_exo(const SpecimenParameters   &p,
+                         const StageControl         &control,
+                         dem::Simulation<2>         &exo,
+                         std::vector<PipelineStage> &stages)
     {
+      if (exo.settings.gravity.squaredNorm() > 0.0)
+        {
+          const auto out = run_stage(
+            exo,
+            "settle exo-disks under gravity",
+            StageLimits{p.prep.max_duration, 0},
+            200,
+            "unbalanced ratio below tolerance",
+            [&](const dem::Simulation<2> &s) {
+              return s.diagnostics().n_contacts > 0 &&
+                     s.diagnostics().unbalanced_ratio < p.prep.ratio_tolerance;
+            },
+            [](const dem::Simulation<2> &) { return false; },
+            [](dem::Simulation<2> &) {},
+            control);
+          stages.push_back(PipelineStage::of(out));
+          report(stages.back(), control.progress);
+        }
       double y_max = 0.0;
       for (unsigned m = 0; m < exo.particles.n_members(); ++m)
         y_max =
@@ -521,131 +513,218 @@ namespace rockfill::cases
           const double y = y_max + 0.01 * p.d_min;
           top.a.y() = top.b.y() = y;
         }
-      auto st = cycle_to_stress(exo,
-                                "cycle exo-disks at preparation stress",
-                                p.prep_stress,
-                                p.both_platens,
-                                p.servo_gain,
-                                p.platen_speed,
-                                p.servo_response,
-                                p.stress_tolerance,
-                                p.ratio_tolerance,
-                                p.max_duration,
-                                control);
-      stages.push_back(st);
+      stages.push_back(cycle_to_stress(exo,
+                                       "cycle exo-disks at preparation stress",
+                                       p.prep.stress,
+                                       p.prep.both_platens,
+                                       p.prep.servo_gain,
+                                       p.prep.platen_speed,
+                                       p.prep.servo_response,
+                                       p.prep.stress_tolerance,
+                                       p.prep.ratio_tolerance,
+                                       p.prep.max_duration,
+                                       control));
       report(stages.back(), control.progress);
     }
 
-    // --- 4. every exo-disk becomes a grain
-    // --------------------------------------
-    t0                      = Clock::now();
-    dem::Simulation<2> &sim = sp.sim;
-    sim                     = dem::Simulation<2>();
-    std::uniform_real_distribution<double> turn(0.0, 2.0 * M_PI);
-    sp.exo_radii.clear();
-    sp.body_grain.clear();
-    const unsigned                   n_exo = exo.particles.n_bodies();
-    std::vector<dem::GrainBlueprint> grain(n_exo);
-    std::vector<double>              angle(n_exo);
-    std::vector<dem::Vec<2>>         centre(n_exo);
-    for (unsigned b = 0; b < n_exo; ++b)
-      {
-        const double R = exo.particles.radius[exo.particles.member_begin[b]];
-        grain[b]       = dem::build_grain(R, gparams.builder, rng());
-        angle[b]       = turn(rng);
-        centre[b]      = exo.particles.x[b];
-      }
-    double dropped_mean = 0.0, dropped_max = 0.0;
-    if (p.drop_grains)
-      {
-        std::vector<std::vector<dem::Vec<2>>> x(n_exo);
-        for (unsigned b = 0; b < n_exo; ++b)
-          for (const auto &c : grain[b].centres)
-            x[b].push_back(centre[b] + dem::Rotation<2>::rotate(angle[b], c));
-        std::vector<std::vector<double>> r(n_exo);
-        for (unsigned b = 0; b < n_exo; ++b)
-          r[b] = grain[b].radii;
-        const auto drop = dem::drop_groups(x, r, exo.walls[bottom_wall].a.y());
-        for (unsigned b = 0; b < n_exo; ++b)
-          {
-            centre[b].y() -= drop[b];
-            dropped_mean += drop[b] / n_exo;
-            dropped_max = std::max(dropped_max, drop[b]);
-          }
-      }
-    // the grains in spatial order: rows of height D_max from the bottom,
-    // each from left to right. Members that touch then have nearby indices,
-    // so a thread's share of the members (a contiguous range) is a band of
-    // the specimen and its neighbours are mostly in its own share (cache
-    // locality; the exo-disks come in order of size, at random places)
-    std::vector<unsigned> order(n_exo);
-    std::iota(order.begin(), order.end(), 0u);
+    /// Where the grains go: one per exo-disk, its blueprint, orientation
+    /// and centre, in spatial order.
+    struct GrainLayout
     {
+      std::vector<dem::GrainBlueprint> grain;
+      std::vector<double>              angle;
+      std::vector<dem::Vec<2>>         centre;
+      std::vector<unsigned>            order;
+      double dropped_mean = 0.0, dropped_max = 0.0; ///< m
+    };
+
+    /// the grains moved straight down onto each other (drop grains)
+    void
+    drop_grains(const dem::Simulation<2> &exo, GrainLayout &g)
+    {
+      const unsigned                        n = g.grain.size();
+      std::vector<std::vector<dem::Vec<2>>> x(n);
+      for (unsigned b = 0; b < n; ++b)
+        for (const auto &c : g.grain[b].centres)
+          x[b].push_back(g.centre[b] + dem::Rotation<2>::rotate(g.angle[b], c));
+      std::vector<std::vector<double>> r(n);
+      for (unsigned b = 0; b < n; ++b)
+        r[b] = g.grain[b].radii;
+      const auto drop = dem::drop_groups(x, r, exo.walls[bottom_wall].a.y());
+      for (unsigned b = 0; b < n; ++b)
+        {
+          g.centre[b].y() -= drop[b];
+          g.dropped_mean += drop[b] / n;
+          g.dropped_max = std::max(g.dropped_max, drop[b]);
+        }
+    }
+
+    GrainLayout
+    lay_out_grains(const SpecimenParameters   &p,
+                   const GrainSceneParameters &gparams,
+                   const dem::Simulation<2>   &exo,
+                   std::mt19937_64            &rng)
+    {
+      std::uniform_real_distribution<double> turn(0.0, 2.0 * M_PI);
+      const unsigned                         n_exo = exo.particles.n_bodies();
+      GrainLayout                            g;
+      g.grain.resize(n_exo);
+      g.angle.resize(n_exo);
+      g.centre.resize(n_exo);
+      for (unsigned b = 0; b < n_exo; ++b)
+        {
+          const double R = exo.particles.radius[exo.particles.member_begin[b]];
+          g.grain[b]     = dem::build_grain(R, gparams.builder, rng());
+          g.angle[b]     = turn(rng);
+          g.centre[b]    = exo.particles.x[b];
+        }
+      if (p.drop_grains)
+        drop_grains(exo, g);
+      // the grains in spatial order: rows of height D_max from the bottom,
+      // each from left to right. Members that touch then have nearby
+      // indices, so a thread's share of the members (a contiguous range) is
+      // a band of the specimen and its neighbours are mostly in its own
+      // share (cache locality; the exo-disks come in order of size, at
+      // random places)
+      g.order.resize(n_exo);
+      std::iota(g.order.begin(), g.order.end(), 0u);
       const double y0  = exo.walls[bottom_wall].a.y();
       auto         row = [&](const unsigned b) {
-        return static_cast<long>(std::floor((centre[b].y() - y0) / p.d_max));
+        return static_cast<long>(std::floor((g.centre[b].y() - y0) / p.d_max));
       };
-      std::stable_sort(order.begin(),
-                       order.end(),
+      std::stable_sort(g.order.begin(),
+                       g.order.end(),
                        [&](const unsigned a, const unsigned b) {
                          const long ra = row(a), rb = row(b);
                          return ra != rb ? ra < rb :
-                                           centre[a].x() < centre[b].x();
+                                           g.centre[a].x() < g.centre[b].x();
                        });
+      return g;
     }
-    for (unsigned k = 0; k < n_exo; ++k)
-      {
-        const unsigned b = order[k];
-        const double   R = grain[b].exo_radius;
-        const double   bond_r =
-          gparams.radius_multiplier * gparams.builder.member_ratio * R;
-        dem::BondProperties bp;
-        const auto          sec = dem::BondSection2D::of_radius(bond_r);
-        bp.kn = bp.ks        = dem::per_area_stiffness(p.prep_bond_k, sec);
-        bp.tensile_strength  = p.prep_bond_strength;
-        bp.shear_strength    = p.prep_bond_strength;
-        bp.radius_multiplier = gparams.radius_multiplier;
-        dem::add_grain(sim, grain[b], centre[b], angle[b], p.density, bp, k);
-        sp.exo_radii.push_back(R);
-        sp.body_grain.resize(sim.particles.n_bodies(), k);
-      }
-    sim.walls = exo.walls;
-    for (auto &w : sim.walls)
-      {
-        w.velocity.setZero();
-        w.motion = dem::WallMotion::velocity;
-      }
-    if (p.drop_grains)
-      {
-        // the top platen follows the specimen down, a small gap above it
-        double y_max = sim.walls[bottom_wall].a.y();
-        for (unsigned m = 0; m < sim.particles.n_members(); ++m)
-          y_max =
-            std::max(y_max, sim.particles.mx[m].y() + sim.particles.radius[m]);
-        auto &top = sim.walls[top_wall];
-        if (y_max < top.a.y())
-          top.a.y() = top.b.y() = y_max + 0.01 * p.d_min;
-      }
-    sim.contact              = exo.contact;
-    sim.settings             = integration.settings();
-    sim.particles.mass_scale = p.prep_density_scaling;
-    sim.initialise();
-    stages.push_back(
-      {"replace exo-disks by grains (" +
-         std::to_string(sim.particles.n_bodies()) + " clumps, " +
-         std::to_string(sim.particles.n_members()) + " members, " +
-         std::to_string(sim.bonds()->size()) + " bonds" +
-         (p.drop_grains ? "; dropped " + std::to_string(1e3 * dropped_mean) +
-                            " mm on average, " +
-                            std::to_string(1e3 * dropped_max) + " mm at most" :
-                          std::string()) +
-         ")",
-       std::chrono::duration<double>(Clock::now() - t0).count(),
-       0,
-       true,
-       ""});
-    report(stages.back(), control.progress);
 
+    /// the grains into the specimen's model, bonded with the preparation's
+    /// stiffness and strength
+    void
+    add_grains(const SpecimenParameters   &p,
+               const GrainSceneParameters &gparams,
+               const GrainLayout          &g,
+               Specimen                   &sp)
+    {
+      dem::Simulation<2> &sim = sp.sim;
+      for (unsigned k = 0; k < g.order.size(); ++k)
+        {
+          const unsigned b = g.order[k];
+          const double   R = g.grain[b].exo_radius;
+          const double   bond_r =
+            gparams.radius_multiplier * gparams.builder.member_ratio * R;
+          dem::BondProperties bp;
+          const auto          sec = dem::BondSection2D::of_radius(bond_r);
+          bp.kn = bp.ks        = dem::per_area_stiffness(p.prep.bond_k, sec);
+          bp.tensile_strength  = p.prep.bond_strength;
+          bp.shear_strength    = p.prep.bond_strength;
+          bp.radius_multiplier = gparams.radius_multiplier;
+          dem::add_grain(
+            sim, g.grain[b], g.centre[b], g.angle[b], p.density, bp, k);
+          sp.exo_radii.push_back(R);
+          sp.body_grain.resize(sim.particles.n_bodies(), k);
+        }
+    }
+
+    /// 4. every exo-disk becomes a grain; the cell's walls carried over
+    std::string
+    replace_exo_disks_by_grains(const SpecimenParameters    &p,
+                                const GrainSceneParameters  &gparams,
+                                const IntegrationParameters &integration,
+                                const dem::Simulation<2>    &exo,
+                                std::mt19937_64             &rng,
+                                Specimen                    &sp)
+    {
+      dem::Simulation<2> &sim = sp.sim;
+      sim                     = dem::Simulation<2>();
+      sp.exo_radii.clear();
+      sp.body_grain.clear();
+      const GrainLayout g = lay_out_grains(p, gparams, exo, rng);
+      add_grains(p, gparams, g, sp);
+      sim.walls = exo.walls;
+      for (auto &w : sim.walls)
+        {
+          w.velocity.setZero();
+          w.motion = dem::WallMotion::velocity;
+        }
+      if (p.drop_grains)
+        {
+          // the top platen follows the specimen down, a small gap above it
+          double y_max = sim.walls[bottom_wall].a.y();
+          for (unsigned m = 0; m < sim.particles.n_members(); ++m)
+            y_max = std::max(y_max,
+                             sim.particles.mx[m].y() + sim.particles.radius[m]);
+          auto &top = sim.walls[top_wall];
+          if (y_max < top.a.y())
+            top.a.y() = top.b.y() = y_max + 0.01 * p.d_min;
+        }
+      sim.contact              = exo.contact;
+      sim.settings             = integration.settings();
+      sim.particles.mass_scale = p.prep.density_scaling;
+      sim.initialise();
+      return "replace exo-disks by grains (" +
+             std::to_string(sim.particles.n_bodies()) + " clumps, " +
+             std::to_string(sim.particles.n_members()) + " members, " +
+             std::to_string(sim.bonds()->size()) + " bonds" +
+             (p.drop_grains ?
+                "; dropped " + std::to_string(1e3 * g.dropped_mean) +
+                  " mm on average, " + std::to_string(1e3 * g.dropped_max) +
+                  " mm at most" :
+                std::string()) +
+             ")";
+    }
+  } // namespace
+
+  std::vector<PipelineStage>
+  make_specimen_grains(const SpecimenParameters    &p,
+                       const GrainSceneParameters  &gparams,
+                       const IntegrationParameters &integration,
+                       const std::string           &directory,
+                       const std::uint64_t          seed,
+                       const StageControl          &control,
+                       Specimen                    &sp)
+  {
+    std::vector<PipelineStage> stages;
+    const auto                 done = [&](PipelineStage s) {
+      stages.push_back(std::move(s));
+      report(stages.back(), control.progress);
+    };
+    sp.density = p.density;
+    auto t0    = Clock::now();
+    if (p.source == "file")
+      {
+        std::string path = p.file;
+        if (!path.empty() && path[0] != '/' && !directory.empty())
+          path = directory + "/" + path;
+        Specimen::load(path, sp);
+        sp.sim.settings = integration.settings();
+        done(timed_stage("read specimen " + path, t0));
+        return stages;
+      }
+    std::mt19937_64 rng(seed);
+    sp.width  = p.width;
+    sp.height = p.height;
+    std::vector<double> radii;
+    for (const double d : draw_diameters(p, rng))
+      radii.push_back(0.5 * d);
+    dem::Simulation<2> exo;
+    place_exo_disks(p, integration, radii, rng, exo);
+    done(timed_stage("place exo-disks (" +
+                       std::to_string(exo.particles.n_bodies()) + ")",
+                     t0));
+    t0                     = Clock::now();
+    const unsigned long n0 = exo.n_steps();
+    expand_radii(p, radii, exo);
+    done(timed_stage("radius expansion", t0, exo.n_steps() - n0));
+    settle_and_cycle_exo(p, control, exo, stages);
+    t0 = Clock::now();
+    const std::string grains =
+      replace_exo_disks_by_grains(p, gparams, integration, exo, rng, sp);
+    done(timed_stage(grains, t0));
     return stages;
   }
 
@@ -660,14 +739,14 @@ namespace rockfill::cases
     // -------------------
     stages.push_back(cycle_to_stress(sim,
                                      "cycle grains at preparation stress",
-                                     p.prep_stress,
-                                     p.both_platens,
-                                     p.servo_gain,
-                                     p.platen_speed,
-                                     p.servo_response,
-                                     p.stress_tolerance,
-                                     p.ratio_tolerance,
-                                     p.max_duration,
+                                     p.prep.stress,
+                                     p.prep.both_platens,
+                                     p.prep.servo_gain,
+                                     p.prep.platen_speed,
+                                     p.prep.servo_response,
+                                     p.prep.stress_tolerance,
+                                     p.prep.ratio_tolerance,
+                                     p.prep.max_duration,
                                      control));
     report(stages.back(), control.progress);
     sp.bonds_broken_in_preparation = sim.bonds()->n_broken();
@@ -731,153 +810,188 @@ namespace rockfill::cases
       throw std::runtime_error("cannot write the specimen to '" + path + "'");
   }
 
+  namespace
+  {
+    /// The lines of a specimen file, each error naming the file and line.
+    class SpecimenReader
+    {
+    public:
+      explicit SpecimenReader(const std::string &path)
+          : path_(path)
+          , in_(path)
+      {
+        if (!in_)
+          throw InputError("specimen file '" + path + "' cannot be opened");
+      }
+
+      [[noreturn]] void
+      fail(const std::string &what) const
+      {
+        throw InputError("specimen file '" + path_ + "' line " +
+                         std::to_string(line_no_) + ": " + what);
+      }
+      /// the next line
+      std::istringstream
+      next()
+      {
+        std::string l;
+        if (!std::getline(in_, l))
+          fail("unexpected end of file");
+        ++line_no_;
+        return std::istringstream(l);
+      }
+      /// the next line, which starts with `key`; the rest of it
+      std::istringstream
+      keyword(const char *key)
+      {
+        auto        s = next();
+        std::string k;
+        s >> k;
+        if (k != key)
+          fail(std::string("expected '") + key + "', found '" + k + "'");
+        return s;
+      }
+      /// a line `key n`; counts are not trusted for allocation: a truncated
+      /// or corrupt file ends with "unexpected end of file", not with an
+      /// allocation failure
+      unsigned
+      count(const char *key, const char *what)
+      {
+        auto     s = keyword(key);
+        unsigned n = 0;
+        if (!(s >> n))
+          fail(what);
+        return n;
+      }
+
+    private:
+      std::string   path_;
+      std::ifstream in_;
+      unsigned      line_no_ = 0;
+    };
+
+    void
+    read_cell(SpecimenReader &r, Specimen &sp)
+    {
+      {
+        auto s = r.keyword("rockfill-specimen");
+        int  v = 0;
+        if (!(s >> v) || v != 1)
+          r.fail("unsupported specimen version");
+      }
+      sp.sim = dem::Simulation<2>();
+      {
+        auto s = r.keyword("cell");
+        if (!(s >> sp.width >> sp.height >> sp.density))
+          r.fail("cell needs width height density");
+      }
+      {
+        auto     s = r.keyword("walls");
+        unsigned n = 0;
+        if (!(s >> n) || n != 4)
+          r.fail("expected 4 walls");
+      }
+      set_cell_walls(sp.sim, sp.width, sp.height, 1.0, 1.0, 0.0);
+      for (unsigned k = 0; k < 4; ++k)
+        {
+          auto  s = r.next();
+          auto &w = sp.sim.walls[k];
+          if (!(s >> w.a.x() >> w.a.y() >> w.b.x() >> w.b.y()))
+            r.fail("bad wall line");
+        }
+      const unsigned n = r.count("grains", "bad grain count");
+      sp.exo_radii.clear();
+      for (unsigned k = 0; k < n; ++k)
+        {
+          auto   s   = r.next();
+          double rad = 0.0;
+          if (!(s >> rad) || !(rad > 0))
+            r.fail("bad grain radius");
+          sp.exo_radii.push_back(rad);
+        }
+    }
+
+    void
+    read_bodies(SpecimenReader &r, Specimen &sp)
+    {
+      const unsigned n = r.count("bodies", "bad body count");
+      sp.body_grain.clear();
+      for (unsigned b = 0; b < n; ++b)
+        {
+          auto        s = r.next();
+          dem::Vec<2> x, v;
+          double      q, w;
+          unsigned    nm, g;
+          if (!(s >> x.x() >> x.y() >> q >> v.x() >> v.y() >> w >> nm >> g) ||
+              nm == 0)
+            r.fail("bad body line");
+          if (g >= sp.exo_radii.size())
+            r.fail("body's grain " + std::to_string(g) + " is not one of the " +
+                   std::to_string(sp.exo_radii.size()) + " grains");
+          std::vector<dem::Vec<2>> off;
+          std::vector<double>      rad;
+          for (unsigned m = 0; m < nm; ++m)
+            {
+              auto        t = r.next();
+              dem::Vec<2> o;
+              double      rm = 0.0;
+              if (!(t >> o.x() >> o.y() >> rm) || !(rm > 0))
+                r.fail("bad member line");
+              off.push_back(o);
+              rad.push_back(rm);
+            }
+          sp.sim.particles.add_body_state(x, q, v, w, off, rad, sp.density);
+          sp.body_grain.push_back(g);
+        }
+      sp.sim.particles.update_members();
+    }
+
+    void
+    read_bond(SpecimenReader &r, Specimen &sp, dem::BondSet<2> &bonds)
+    {
+      auto                s = r.next();
+      unsigned            a, b, g;
+      int                 state;
+      double              radius, fn, fs, m;
+      dem::BondProperties pr;
+      if (!(s >> a >> b >> radius >> pr.kn >> pr.ks >> pr.tensile_strength >>
+            pr.shear_strength >> fn >> fs >> m >> state >> g))
+        r.fail("bad bond line");
+      const unsigned nm = sp.sim.particles.n_members();
+      if (a >= nm || b >= nm || a == b)
+        r.fail("bond members " + std::to_string(a) + ", " + std::to_string(b) +
+               " must be two different members of the " + std::to_string(nm));
+      if (g >= sp.exo_radii.size() || state < 0 || state > 2)
+        r.fail("bond grain or state out of range");
+      const double rmin =
+        std::min(sp.sim.particles.radius.at(a), sp.sim.particles.radius.at(b));
+      pr.radius_multiplier = radius / rmin;
+      try
+        {
+          const unsigned i = bonds.add(sp.sim.particles, a, b, pr, g);
+          bonds.restore(i, {fn, fs, m}, static_cast<dem::BondState>(state));
+        }
+      catch (const std::exception &e)
+        {
+          r.fail(std::string("bad bond: ") + e.what());
+        }
+    }
+  } // namespace
+
   void
   Specimen::load(const std::string &path, Specimen &sp)
   {
-    std::ifstream in(path);
-    if (!in)
-      throw InputError("specimen file '" + path + "' cannot be opened");
-    unsigned line_no = 0;
-    auto     fail    = [&](const std::string &what) {
-      throw InputError("specimen file '" + path + "' line " +
-                       std::to_string(line_no) + ": " + what);
-    };
-    auto next = [&]() {
-      std::string l;
-      if (!std::getline(in, l))
-        fail("unexpected end of file");
-      ++line_no;
-      return std::istringstream(l);
-    };
-    auto keyword = [&](const char *key) {
-      auto        s = next();
-      std::string k;
-      s >> k;
-      if (k != key)
-        fail(std::string("expected '") + key + "', found '" + k + "'");
-      return s;
-    };
-    {
-      auto s = keyword("rockfill-specimen");
-      int  v = 0;
-      if (!(s >> v) || v != 1)
-        fail("unsupported specimen version");
-    }
-    sp.sim = dem::Simulation<2>();
-    {
-      auto s = keyword("cell");
-      if (!(s >> sp.width >> sp.height >> sp.density))
-        fail("cell needs width height density");
-    }
-    unsigned n = 0;
-    {
-      auto s = keyword("walls");
-      if (!(s >> n) || n != 4)
-        fail("expected 4 walls");
-    }
-    set_cell_walls(sp.sim, sp.width, sp.height, 1.0, 1.0, 0.0);
-    for (unsigned k = 0; k < 4; ++k)
-      {
-        auto  s = next();
-        auto &w = sp.sim.walls[k];
-        if (!(s >> w.a.x() >> w.a.y() >> w.b.x() >> w.b.y()))
-          fail("bad wall line");
-      }
-    {
-      auto s = keyword("grains");
-      if (!(s >> n))
-        fail("bad grain count");
-    }
-    // counts are not trusted for allocation: a truncated or corrupt file
-    // ends with "unexpected end of file", not with an allocation failure
-    sp.exo_radii.clear();
-    for (unsigned k = 0; k < n; ++k)
-      {
-        auto   s = next();
-        double r = 0.0;
-        if (!(s >> r) || !(r > 0))
-          fail("bad grain radius");
-        sp.exo_radii.push_back(r);
-      }
-    {
-      auto s = keyword("bodies");
-      if (!(s >> n))
-        fail("bad body count");
-    }
-    sp.body_grain.clear();
-    for (unsigned b = 0; b < n; ++b)
-      {
-        auto        s = next();
-        dem::Vec<2> x, v;
-        double      q, w;
-        unsigned    nm, g;
-        if (!(s >> x.x() >> x.y() >> q >> v.x() >> v.y() >> w >> nm >> g) ||
-            nm == 0)
-          fail("bad body line");
-        if (g >= sp.exo_radii.size())
-          fail("body's grain " + std::to_string(g) + " is not one of the " +
-               std::to_string(sp.exo_radii.size()) + " grains");
-        std::vector<dem::Vec<2>> off;
-        std::vector<double>      r;
-        for (unsigned m = 0; m < nm; ++m)
-          {
-            auto        t = next();
-            dem::Vec<2> o;
-            double      rm = 0.0;
-            if (!(t >> o.x() >> o.y() >> rm) || !(rm > 0))
-              fail("bad member line");
-            off.push_back(o);
-            r.push_back(rm);
-          }
-        sp.sim.particles.add_body_state(x, q, v, w, off, r, sp.density);
-        sp.body_grain.push_back(g);
-      }
-    sp.sim.particles.update_members();
-    {
-      auto s = keyword("bonds");
-      if (!(s >> n))
-        fail("bad bond count");
-    }
+    SpecimenReader r(path);
+    read_cell(r, sp);
+    read_bodies(r, sp);
+    const unsigned n = r.count("bonds", "bad bond count");
     if (n > 0)
       {
         auto &bonds = sp.sim.enable_bonds();
         for (unsigned k = 0; k < n; ++k)
-          {
-            auto                s = next();
-            unsigned            a, b, g;
-            int                 state;
-            double              radius, fn, fs, m;
-            dem::BondProperties pr;
-            if (!(s >> a >> b >> radius >> pr.kn >> pr.ks >>
-                  pr.tensile_strength >> pr.shear_strength >> fn >> fs >> m >>
-                  state >> g))
-              fail("bad bond line");
-            const unsigned nm = sp.sim.particles.n_members();
-            if (a >= nm || b >= nm || a == b)
-              fail(
-                "bond members " + std::to_string(a) + ", " + std::to_string(b) +
-                " must be two different members of the " + std::to_string(nm));
-            if (g >= sp.exo_radii.size() || state < 0 || state > 2)
-              fail("bond grain or state out of range");
-            const double rmin    = std::min(sp.sim.particles.radius.at(a),
-                                         sp.sim.particles.radius.at(b));
-            pr.radius_multiplier = radius / rmin;
-            try
-              {
-                const unsigned i = bonds.add(sp.sim.particles, a, b, pr, g);
-                bonds.restore(i,
-                              {fn, fs, m},
-                              static_cast<dem::BondState>(state));
-              }
-            catch (const std::exception &e)
-              {
-                fail(std::string("bad bond: ") + e.what());
-              }
-          }
+          read_bond(r, sp, bonds);
       }
-    {
-      auto s = keyword("broken_in_preparation");
-      s >> sp.bonds_broken_in_preparation;
-    }
+    auto s = r.keyword("broken_in_preparation");
+    s >> sp.bonds_broken_in_preparation;
   }
 } // namespace rockfill::cases

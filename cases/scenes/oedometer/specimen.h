@@ -82,6 +82,28 @@ namespace rockfill::cases
    */
   struct SpecimenParameters
   {
+    /// The properties and criteria of the preparation (Table 3).
+    struct Preparation
+    {
+      double contact_kn       = 5e10;
+      double contact_ks       = 0.0;
+      double friction         = 0.0;
+      double damping          = 0.3; ///< viscous normal damping ratio
+      double density_scaling  = 1.0; ///< inertial mass factor
+      double wall_kn          = 5e8;
+      double lateral_kn       = 5e7;
+      double bond_k           = 9e6; ///< per bond, N/m
+      double bond_strength    = 1e9; ///< Pa
+      double stress           = 5e3; ///< Pa
+      double stress_tolerance = 0.05;
+      double ratio_tolerance  = 1e-2;
+      double max_duration     = 0.5; ///< s, per cycling stage
+      bool   both_platens     = true;
+      double platen_speed     = 0.1; ///< servo speed cap, m/s
+      double servo_gain       = 0.5;
+      double servo_response   = 1e-4; ///< s, lag of the servo speed
+    };
+
     std::string source = "generate", file;
     double      width = 0.5, height = 0.474;
     unsigned    n_grains = 317;
@@ -92,24 +114,7 @@ namespace rockfill::cases
     double      expansion_duration = 0.05; ///< simulated s of radius growth
     bool drop_grains = true; ///< grains moved down onto each other when they
                              ///< replace the exo-disks
-    // preparation properties (Table 3)
-    double prep_contact_kn      = 5e10;
-    double prep_contact_ks      = 0.0;
-    double prep_friction        = 0.0;
-    double prep_damping         = 0.3; ///< viscous normal damping ratio
-    double prep_density_scaling = 1.0; ///< inertial mass factor
-    double prep_wall_kn         = 5e8;
-    double prep_lateral_kn      = 5e7;
-    double prep_bond_k          = 9e6; ///< per bond, N/m
-    double prep_bond_strength   = 1e9; ///< Pa
-    double prep_stress          = 5e3; ///< Pa
-    double stress_tolerance     = 0.05;
-    double ratio_tolerance      = 1e-2;
-    double max_duration         = 0.5; ///< s, per cycling stage
-    bool   both_platens         = true;
-    double platen_speed         = 0.1; ///< servo speed cap in preparation, m/s
-    double servo_gain           = 0.5;
-    double servo_response       = 1e-4; ///< s, lag of the servo speed
+    Preparation prep;
 
     /// Declares and binds subsection `specimen` (the struct must outlive
     /// prm).
@@ -118,6 +123,12 @@ namespace rockfill::cases
     /// After the values are set: cross-checks (InputError).
     void
     check() const;
+
+  private:
+    void
+    declare_grading(dealii::ParameterHandler &prm);
+    void
+    declare_preparation(dealii::ParameterHandler &prm);
   };
 
   /// One stage of the generation, as reported.

@@ -163,10 +163,10 @@ TEST_CASE("oedometer generation: counts are consistent and the void ratio "
           "[oedometer]")
 {
   cases::SpecimenParameters p;
-  p.width        = 0.09;
-  p.height       = 0.08;
-  p.n_grains     = 8;
-  p.max_duration = 0.05; // a short cycling: counts and geometry only
+  p.width             = 0.09;
+  p.height            = 0.08;
+  p.n_grains          = 8;
+  p.prep.max_duration = 0.05; // a short cycling: counts and geometry only
   cases::GrainSceneParameters g;
   g.enabled = true;
   cases::IntegrationParameters in;

@@ -1,9 +1,9 @@
-// Scene type `oedometer coupled`: the oedometer of the rigid-wall scene with
-// side walls, base and top platen as deformable FE bodies (deal.II).
+// The FE cell of the `oedometer coupled` scene: side walls, base and top
+// platen as deformable FE bodies (deal.II) coupled two-way to the DEM.
 #pragma once
 
 #include <cases/io/csv.h>
-#include <cases/scenes/oedometer/oedometer_scene.h>
+#include <cases/scenes/oedometer/oedometer_cell.h>
 
 #include <coupling/coupler.h>
 
@@ -19,8 +19,7 @@
 namespace rockfill::cases
 {
   /**
-   * @brief The `oedometer coupled` scene: specimen, test properties and
-   * loading schedule of OedometerScene, in a cell of four FE bodies.
+   * @brief The cell of four FE bodies of the `oedometer coupled` scene.
    *
    * After the specimen is made (in its rigid preparation cell) the four
    * rigid walls are moved far away and four elastic bodies take their
@@ -37,7 +36,7 @@ namespace rockfill::cases
    *
    * Measurements (every column of the rigid scene, plus the extra ones):
    * - platen stresses and the lateral stress from the members' forces on
-   *   the FE faces (as the rigid scene from its walls);
+   *   the FE faces (as the rigid cell from its walls);
    * - axial strain: the specimen's, from the mean positions of the two
    *   platen faces, (h0 - h)/h0 with h = h_back + delta_top + delta_base
    *   (h_back the distance of the back faces' rigid translations, delta the
@@ -51,65 +50,49 @@ namespace rockfill::cases
    *   from the FE nodal contact loads (-f_a.n/(w_a t), FeWall::NodeState)
    *   at every stage end, CSV and plots; FE snapshots (VTU/PVD).
    *
-   * MPI and PETSc are initialised by this scene only (in setup_cell()), so
-   * that a rigid-wall scene never creates them.
+   * MPI and PETSc are initialised by this cell only (in build()), so that
+   * a rigid-wall scene never creates them.
    */
-  class OedometerCoupledScene : public OedometerScene
+  class FeCell : public OedometerCell
   {
   public:
-    ~OedometerCoupledScene() override;
-    /// run checkpoints as the rigid scene (preparation, loading stages,
-    /// outputs); save_extra() adds the cell: the coupler's state, every
-    /// FE wall's and FE body's (coupling/checkpoint.h) and the profiles
-    bool
-    supports_checkpoints() const override
-    {
-      return true;
-    }
+    ~FeCell() override;
 
     void
     declare_parameters(dealii::ParameterHandler &prm) override;
     void
-    parse_parameters(dealii::ParameterHandler &prm) override;
-
-  protected:
+    parse_parameters(dealii::ParameterHandler &prm, ErrorList &errors) override;
     void
-    setup_cell(RunContext &ctx) override;
+    attach(Specimen &specimen, const CellSettings &settings) override;
+    void
+    build(RunContext &ctx) override;
     CellState
-    cell_state() const override;
+    state() const override;
     PipelineStage
-    run_to_stress(const std::string                               &name,
-                  double                                           target,
-                  const StageControl                              &control,
-                  const std::function<void(dem::Simulation<2> &)> &every_step,
-                  const std::function<bool(const dem::Simulation<2> &)>
-                    &wants_record) override;
+    run_to_stress(const std::string  &name,
+                  double              target,
+                  const StageControl &control,
+                  const StepHook     &every_step,
+                  const RecordWish   &wants_record) override;
     std::vector<std::string>
     extra_columns() const override;
     void
-    measure_extra(std::vector<double> &row) const override;
+    measure_extra(double h0, std::vector<double> &row) const override;
     void
-    on_stage_end(RunContext &ctx, unsigned stage, double target) override;
+    stage_end(RunContext &ctx, unsigned stage, double target) override;
     void
-    finish(RunContext &ctx, bool plots, unsigned peak_stage) override;
-    /// the cell in run checkpoints: whether it exists yet, its geometry,
-    /// the profile tables and snapshot names so far, the containment
-    /// counter and the coupling state (coupling::save_checkpoint())
+    finish(RunContext &ctx, unsigned peak_stage) override;
+    /// whether the cell exists yet, its geometry, the profile tables and
+    /// snapshot names so far, the containment counter and the coupling
+    /// state (coupling::save_checkpoint())
     void
-    save_extra(std::ostream &out) const override;
+    save(std::ostream &out) const override;
     /// rebuilds the cell of a checkpoint (bodies set up, coupled to the
     /// restored segments) and restores its state
     void
-    load_extra(std::istream &in) override;
+    load(std::istream &in, bool in_stage) override;
 
   private:
-    /// MPI/PETSc, the four FE bodies, the coupler and its walls, the
-    /// servo, the containment hook, the cell's summary and the profile
-    /// tables; @p restoring: the DEM model is a checkpoint's, whose walls
-    /// already hold the segments (and the rigid walls are away)
-    void
-    build_cell(bool restoring);
-
     /// The FE walls' parameters as read (geometry comes from the specimen).
     struct WallSettings
     {
@@ -121,7 +104,56 @@ namespace rockfill::cases
       unsigned int refinements = 0, degree = 2;
       fem::LinearSolverParameters solver;
     };
+    /// subsections `fe walls` and `coupling`
+    struct Parameters
+    {
+      WallSettings                 walls;
+      coupling::CouplingParameters coupling;
+      double                       residual_tolerance = 1e-2;
+    };
+    /// the contact faces at the start, m
+    struct Faces
+    {
+      double x_l = 0, x_r = 0, y_b = 0, y_t = 0;
+    };
+    /// the coupled walls of the four bodies (owned by the coupler)
+    struct Walls
+    {
+      coupling::FeWall *platen = nullptr, *base = nullptr, *left = nullptr,
+                       *right = nullptr;
+    };
+    struct Profiles
+    {
+      CsvTable side{std::vector<std::string>{}};
+      CsvTable platen{std::vector<std::string>{}};
+    };
 
+    /// MPI/PETSc, the four FE bodies, the coupler and its walls, the
+    /// servo, the containment hook, the cell's summary and the profile
+    /// tables; @p restoring: the DEM model is a checkpoint's, whose walls
+    /// already hold the segments (and the rigid walls are away)
+    void
+    build_cell(bool restoring);
+    void
+    start_mpi();
+    /// the four bodies' parameters from the faces and the walls' settings
+    void
+    set_body_parameters();
+    /// moves the specimen's rigid walls far away (indices stay)
+    void
+    park_rigid_walls();
+    void
+    couple_walls(bool restoring);
+    void
+    start_servo();
+    /// the cell's summary (kept and written in finish())
+    void
+    describe_cell();
+    void
+    write_profile_plots(RunContext &ctx, unsigned peak_stage) const;
+    /// a coupling error with the remedies of bending side walls
+    [[noreturn]] void
+    rethrow_with_remedies(const coupling::CouplingError &e) const;
     /// the mean outward deflection of a side wall over [y0, y1], m
     double
     side_deflection(const coupling::FeWall &w, double y0, double y1) const;
@@ -129,12 +161,10 @@ namespace rockfill::cases
     void
     check_containment() const;
 
-    WallSettings                 ws_;
-    coupling::CouplingParameters coupling_p_;
-    double                       residual_tolerance_ = 1e-2;
-
-    // geometry of the contact faces at the start, m
-    double x_l_ = 0, x_r_ = 0, y_b_ = 0, y_t_ = 0;
+    Specimen    *specimen_ = nullptr;
+    CellSettings settings_;
+    Parameters   p_;
+    Faces        faces_;
 
     // members in construction order, destroyed in reverse: the coupler
     // before the bodies, the bodies before MPI/PETSc are finalised
@@ -142,11 +172,9 @@ namespace rockfill::cases
     std::vector<fem::ElasticBodyParameters<2>>                body_p_;
     std::vector<std::unique_ptr<fem::ElasticBody<2>>>         bodies_;
     std::unique_ptr<coupling::Coupler>                        coupler_;
-    coupling::FeWall *platen_ = nullptr, *base_ = nullptr, *left_ = nullptr,
-                     *right_ = nullptr;
+    Walls                                                     fe_;
 
-    CsvTable              side_profiles_{std::vector<std::string>{}};
-    CsvTable              platen_profiles_{std::vector<std::string>{}};
+    Profiles              profiles_;
     std::set<std::string> vtu_written_;
     Json                  cell_json_;
     unsigned long         steps_since_check_ = 0;
