@@ -3,6 +3,7 @@
 
 #include <deal.II/base/utilities.h>
 
+#include <charconv>
 #include <sstream>
 #include <stdexcept>
 
@@ -16,6 +17,16 @@ namespace rockfill::coupling
       std::ostringstream s;
       s << x;
       return s.str();
+    }
+
+    /// a default value as the file would give it: the shortest text that
+    /// reads back to the same double (0.1, not 0.10000000000000001)
+    std::string
+    default_text(const double x)
+    {
+      char       buf[64];
+      const auto end = std::to_chars(buf, buf + sizeof buf, x).ptr;
+      return std::string(buf, end);
     }
 
     void
@@ -80,20 +91,20 @@ namespace rockfill::coupling
                       "bounded by the minimum and maximum factors). Soft "
                       "walls need constant or aitken.");
     prm.declare_entry("relaxation factor",
-                      dealii::Utilities::to_string(d.relaxation_factor),
+                      default_text(d.relaxation_factor),
                       Double(1e-4, 1),
                       "omega of the constant relaxation, or the first omega "
                       "of the aitken relaxation (dimensionless).");
     prm.declare_entry("minimum relaxation factor",
-                      dealii::Utilities::to_string(d.min_relaxation_factor),
+                      default_text(d.min_relaxation_factor),
                       Double(1e-4, 1),
                       "Lower bound of the aitken omega.");
     prm.declare_entry("maximum relaxation factor",
-                      dealii::Utilities::to_string(d.max_relaxation_factor),
+                      default_text(d.max_relaxation_factor),
                       Double(1e-4, 1),
                       "Upper bound of the aitken omega.");
     prm.declare_entry("maximum facet step",
-                      dealii::Utilities::to_string(d.max_facet_step),
+                      default_text(d.max_facet_step),
                       Double(1e-6, 10),
                       "Largest displacement of a facet node in one exchange, "
                       "in units of the smallest member radius; a larger "

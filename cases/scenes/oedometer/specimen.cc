@@ -201,29 +201,30 @@ namespace rockfill::cases
                    "oscillators, which local damping hardly damps (measured: "
                    "unbalanced forces 100 times a clump's weight after 0.2 s)",
                    Patterns::Double(0.0, 0.99));
-    bind_parameter(prm,
-                   "preparation density scaling",
-                   prep.density_scaling,
-                   "Inertial masses are this many times the real ones while "
-                   "the grains are cycled at the preparation stress (density "
-                   "scaling: the time step grows by its square root; gravity "
-                   "keeps the real masses). 1 = none, the default: the "
-                   "grain cycling is not quasi-static. The dropped grains "
-                   "settle under gravity, which with scaled masses takes "
-                   "sqrt(factor) times longer, and a platen at the "
-                   "preparation speed v drives a stress wave rho c v that "
-                   "grows by sqrt(factor) (c = sqrt(M/rho), M the "
-                   "constrained modulus; loading/density scaling has the "
-                   "same argument). Measured on cases/oedometer_small.prm, "
-                   "seeds 7-10, first stage to 100 kPa: at 100 the cycling "
-                   "ends at its maximum duration with a grain coordination "
-                   "of 1.7-2.4 and the bottom platen at 0.8-4 times the top "
-                   "one's stress, and the test's first stage then "
-                   "collapses the specimen by 1.4-3.8 %; at 1, coordination "
-                   "2.9-4.1 and 0.02-0.5 %, for ten times the cycling's "
-                   "steps (README, Oedometer). "
-                   "The exo-disk stages are never scaled",
-                   Patterns::Double(1.0, 1e8));
+    bind_parameter(
+      prm,
+      "preparation density scaling",
+      prep.density_scaling,
+      "Inertial masses are this many times the real ones while "
+      "the grains are cycled at the preparation stress (density "
+      "scaling: the time step grows by its square root; gravity "
+      "keeps the real masses). 1 = none, the default: the "
+      "grain cycling is not quasi-static. The dropped grains "
+      "settle under gravity, which with scaled masses takes "
+      "sqrt(factor) times longer, and a platen at the "
+      "preparation speed v drives a stress wave rho c v that "
+      "grows by sqrt(factor) (c = sqrt(M/rho), M the "
+      "constrained modulus; loading/density scaling has the "
+      "same argument). Measured on cases/oedometer_small.prm, "
+      "seeds 7-10, first stage to 100 kPa: at 100 the cycling "
+      "ends at its maximum duration with a grain coordination "
+      "of 1.7-2.4 and the bottom platen at 0.8-4 times the top "
+      "one's stress, and the test's first stage then "
+      "collapses the specimen by 1.4-3.8 %; at 1, coordination "
+      "2.9-4.1 and 0.02-0.5 %, for ten times the cycling's "
+      "steps (docs/measurements/2026-12-14-preparation-density-scaling.md). "
+      "The exo-disk stages are never scaled",
+      Patterns::Double(1.0, 1e8));
     bind_parameter(prm,
                    "preparation platen stiffness",
                    prep.wall_kn,
