@@ -40,7 +40,11 @@ rockfill_use_dealii(rockfill_cases_core)
 add_library(rockfill_scenes STATIC
   scenes/scene.cc
   scenes/box/box_scene.cc
+  scenes/crushing/crushing_calibration.cc
   scenes/crushing/crushing_campaign.cc
+  scenes/crushing/crushing_campaign_outputs.cc
+  scenes/crushing/crushing_campaign_plots.cc
+  scenes/crushing/crushing_campaign_tests.cc
   scenes/crushing/crushing_scene.cc
   scenes/crushing/crushing_test.cc
   scenes/oedometer/humidity.cc

@@ -3,6 +3,8 @@
 // size effect and an optional calibration of the bond strengths.
 #pragma once
 
+#include <cases/scenes/crushing/crushing_calibration.h>
+#include <cases/scenes/crushing/crushing_campaign_tests.h>
 #include <cases/scenes/crushing/crushing_test.h>
 #include <cases/scenes/scene.h>
 #include <cases/stats/weibull.h>
@@ -12,12 +14,20 @@
 
 namespace rockfill::cases
 {
-  /// One size class of the campaign: diameters uniform in [d_min, d_max].
-  struct SizeClass
+  /// Subsection `campaign`: the size classes and how the tests run.
+  struct CampaignParameters
   {
-    double d_min = 0.0, d_max = 0.0; ///< m
-    std::string
-    label() const;
+    std::vector<std::string> size_classes    = {"0.0095-0.0191",
+                                                "0.0191-0.0254",
+                                                "0.0254-0.0381",
+                                                "0.0381-0.0504"};
+    unsigned                 tests_per_class = 30;
+    unsigned                 threads         = 0; ///< 0 = all cores
+    std::string              plotting        = "mean rank";
+
+    /// Declares and binds the subsection (the struct must outlive prm).
+    void
+    declare(dealii::ParameterHandler &prm);
   };
 
   /**
@@ -41,35 +51,24 @@ namespace rockfill::cases
     run(RunContext &context) override;
 
     /// One test of the campaign and its result.
-    struct Test
-    {
-      unsigned       index = 0, size_class = 0;
-      std::uint64_t  seed = 0;
-      double         d    = 0.0;
-      CrushingResult result;
-    };
+    using Test = CampaignTest;
 
   private:
     /// Runs all tests with the current setup (threads and MPI ranks);
     /// every rank ends with every result.
     std::vector<Test>
     run_tests(bool keep_curves) const;
+    /// Runs campaigns until the calibration is finished (one campaign
+    /// without calibration); the tests of the last one.
+    std::vector<Test>
+    run_calibrated_campaigns(RunContext              &ctx,
+                             BondStrengthCalibration &calibration);
 
-    CrushingSetup            setup_;
-    std::vector<std::string> size_classes_  = {"0.0095-0.0191",
-                                               "0.0191-0.0254",
-                                               "0.0254-0.0381",
-                                               "0.0381-0.0504"};
-    std::string              plotting_name_ = "mean rank";
-    std::vector<SizeClass>   classes_;
-    unsigned                 tests_per_class_ = 30;
-    unsigned                 threads_         = 0;
-    PlottingPosition         plotting_        = PlottingPosition::mean_rank;
-    // calibration
-    bool      calibrate_ = false, calibrate_modulus_ = true;
-    double    target_sigma0_ = 5.33e6, target_m_ = 2.43;
-    unsigned  max_iterations_   = 8;
-    double    tolerance_sigma0_ = 0.02, tolerance_m_ = 0.05;
-    SceneInfo info_;
+    CrushingSetup          setup_;
+    CampaignParameters     campaign_;
+    CalibrationParameters  calibration_;
+    std::vector<SizeClass> classes_;
+    PlottingPosition       plotting_ = PlottingPosition::mean_rank;
+    SceneInfo              info_;
   };
 } // namespace rockfill::cases

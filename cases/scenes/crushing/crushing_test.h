@@ -10,6 +10,7 @@
 #include <deal.II/base/parameter_handler.h>
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -61,6 +62,16 @@ namespace rockfill::cases
     check();
   };
 
+  /// The values of a point of the force-displacement curve, by index.
+  enum CurveValue : std::size_t
+  {
+    curve_travel = 0,       ///< platen travel, m
+    curve_force,            ///< platen force, N per m thickness
+    curve_broken_bonds,     ///< bonds broken so far
+    curve_largest_fragment, ///< mass fraction of the largest fragment
+    n_curve_values
+  };
+
   /// What one test gave.
   struct CrushingResult
   {
@@ -75,9 +86,13 @@ namespace rockfill::cases
     double        wall_seconds = 0.0;
     std::string   status       = "ok"; ///< ok | no split | failed: reason
     /// force-displacement curve: (platen travel m, force N, broken bonds,
-    /// largest fragment fraction)
-    std::vector<std::array<double, 4>> curve;
+    /// largest fragment fraction), indexed by CurveValue
+    std::vector<std::array<double, n_curve_values>> curve;
   };
+
+  /// Called with the model at the start, at F_f ("split") and at the end.
+  using CrushingSnapshot =
+    std::function<void(const dem::Simulation<2> &, const std::string &)>;
 
   /**
    * @brief Runs one crushing test of a grain of diameter d built with
@@ -87,11 +102,9 @@ namespace rockfill::cases
    * the end with the model (for ParaView output).
    */
   CrushingResult
-  run_crushing_test(
-    const CrushingSetup &setup,
-    double               d,
-    std::uint64_t        seed,
-    bool                 keep_curve,
-    const std::function<void(const dem::Simulation<2> &, const std::string &)>
-      &snapshot = {});
+  run_crushing_test(const CrushingSetup    &setup,
+                    double                  d,
+                    std::uint64_t           seed,
+                    bool                    keep_curve,
+                    const CrushingSnapshot &snapshot = {});
 } // namespace rockfill::cases
