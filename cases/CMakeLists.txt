@@ -39,6 +39,8 @@ rockfill_use_dealii(rockfill_cases_core)
 
 add_library(rockfill_scenes STATIC
   scenes/scene.cc
+  scenes/box/box_outputs.cc
+  scenes/box/box_parameters.cc
   scenes/box/box_scene.cc
   scenes/crushing/crushing_calibration.cc
   scenes/crushing/crushing_campaign.cc

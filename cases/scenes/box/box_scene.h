@@ -2,8 +2,10 @@
 // walls and are compressed by the top wall (servo or constant velocity).
 #pragma once
 
-#include <cases/input/dem_parameters.h>
-#include <cases/input/grain_parameters.h>
+#include <cases/io/csv.h>
+#include <cases/io/output_folder.h>
+#include <cases/run/stage_runner.h>
+#include <cases/scenes/box/box_parameters.h>
 #include <cases/scenes/scene.h>
 
 #include <dem/builders/fragments.h>
@@ -11,7 +13,11 @@
 #include <dem/builders/packing.h>
 #include <dem/solver/simulation.h>
 
+#include <deal.II/base/timer.h>
+
 #include <memory>
+#include <string>
+#include <vector>
 
 namespace rockfill::cases
 {
@@ -37,53 +43,107 @@ namespace rockfill::cases
     void
     run(RunContext &context) override;
 
-    struct Parameters
-    {
-      ContactParameters     contact;
-      IntegrationParameters integration;
-      // box
-      double                width = 0.1, height = 0.2;
-      WallContactParameters wall;
-      // packing
-      std::string source  = "random", file;
-      unsigned    n_disks = 300;
-      double      r_min = 0.002, r_max = 0.004, density = 2650.0;
-      double      fill_height = 0.0;
-      // settle
-      double        settle_duration = 1.0;
-      unsigned long settle_steps    = 0;
-      double        settle_ratio    = 1e-3;
-      bool          lower_top_wall  = true;
-      // compression
-      std::string   mode          = "servo";
-      double        target_stress = 1e5, stress_tolerance = 0.01;
-      double        compression_ratio = 1e-3;
-      double        gain = 0.5, max_speed = 0.05, velocity = 0.01;
-      double        compression_duration = 1.0;
-      unsigned long compression_steps    = 0;
-      // recording
-      unsigned rows_per_stage = 200;
-      // crushable grains (off: plain disks, no bonds)
-      GrainSceneParameters grains;
-    };
+    using Parameters = BoxParameters;
 
   private:
+    /// The walls' indices in Simulation::walls (counter-clockwise).
+    enum WallIndex : unsigned
+    {
+      bottom = 0,
+      right  = 1,
+      top    = 2,
+      left   = 3
+    };
+
+    /// What a run records: its timer, tables and snapshot series.
+    struct Records
+    {
+      explicit Records(const std::vector<std::string> &history_columns);
+
+      dealii::TimerOutput timer; ///< wall time per section
+      CsvTable            history, stages, psd;
+      SnapshotSeries members{"members"}, contacts{"contacts"}, walls{"walls"},
+        bonds{"bonds"};
+    };
+    /// Mean contacts per member over the compression's history rows.
+    struct ContactSamples
+    {
+      double        sum = 0.0;
+      unsigned long n   = 0;
+    };
+
+    // --- building the model (prepare) ---
+    /// the packing (random or from the file); sets the box height if 0
+    dem::Packing<2>
+    make_packing(const SceneInfo &info);
+    /// the disks of the packing, each checked to lie in the box
+    void
+    add_disks(const dem::Packing<2> &pack);
+    /// builds the grains from the packing's exo-disks
+    void
+    make_grains(const dem::Packing<2> &pack, const SceneInfo &info);
+    /// the four walls, counter-clockwise
+    void
+    add_walls();
+
+    // --- the stages (run) ---
+    /// gravity until equilibrium or the stage's limit
+    StageOutcome
+    run_settle_stage(RunContext &ctx, Records &records);
+    /// moves the top wall down onto the packing's surface
+    void
+    lower_top_wall();
+    /// the top wall servo-controlled or moving at the compression velocity
+    void
+    set_top_wall_motion();
+    /// the top wall to the target stress (servo) or for the stage's limit
+    StageOutcome
+    run_compression_stage(RunContext     &ctx,
+                          Records        &records,
+                          ContactSamples &samples);
+    /// one step that computes the diagnostics
+    void
+    step_with_diagnostics();
+    /// a step with diagnostics after a stage: the stage's row and PSD
+    void
+    end_stage(Records &records, unsigned stage);
+    /// members, contacts, walls (and bonds) for ParaView
+    void
+    write_snapshot(RunContext &ctx, Records &records) const;
+    /// the fragments' PSD (with fragment tracking)
+    void
+    record_psd(Records &records, unsigned stage) const;
+
+    // --- the outputs (run) ---
+    /// history.csv, stages.csv, psd.csv and the plots
+    void
+    write_tables(RunContext &ctx, Records &records) const;
+    void
+    write_plots(RunContext &ctx) const;
+    void
+    write_results(RunContext           &ctx,
+                  const StageOutcome   &settle,
+                  const StageOutcome   &compression,
+                  double                top_wall_start,
+                  const ContactSamples &samples) const;
+    void
+    write_counts(RunContext &ctx) const;
+    void
+    write_timings(RunContext &ctx, const Records &records) const;
+
     /// the history's column names (grain columns only with grains)
     std::vector<std::string>
     history_columns() const;
     /// one row of the history: the state after the current step
     std::vector<double>
     history_row(unsigned stage) const;
-    /// builds the grains from the packing's exo-disks
-    void
-    make_grains(const dem::Packing<2> &pack, const SceneInfo &info);
     double
     void_ratio() const;
     /// normal stress of a side wall over the specimen height, Pa
     double
     lateral_stress(unsigned wall) const;
 
-    Parameters                            p_;
+    BoxParameters                         p_;
     SceneInfo                             info_;
     dem::Simulation<2>                    sim_;
     double                                solid_area_ = 0.0;
