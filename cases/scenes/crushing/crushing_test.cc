@@ -36,8 +36,8 @@ namespace rockfill::cases
                    "platen speed",
                    platen_speed,
                    "Speed of the lower platen towards the upper one (m/s); "
-                   "slow enough to be quasi-static (see the rate study in "
-                   "the README)",
+                   "slow enough to be quasi-static (the rate study: "
+                   "docs/measurements/2026-12-13-crushing-campaign.md)",
                    Patterns::Double(1e-9, 100.0));
     bind_parameter(prm,
                    "load drop threshold",
