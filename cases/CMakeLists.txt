@@ -59,9 +59,19 @@ add_library(rockfill_cases STATIC
   app/weibull_command.cc
   scenes/registry.cc
   study/study.cc
+  study/study_errors.cc
+  study/study_file.cc
+  study/study_metrics.cc
+  study/study_outputs.cc
+  study/study_runner.cc
 )
 find_package(CLI11 REQUIRED)
 target_link_libraries(rockfill_cases PUBLIC rockfill_scenes CLI11::CLI11)
+# scenes/scene.cc (CommonParameters, scene/type) names the registered scene
+# types of scenes/registry.cc: the two static libraries need each other, and
+# CMake repeats such a cycle on the link line. (cases_tests linked before
+# only because study.cc, which its study tests use, called the registry too.)
+target_link_libraries(rockfill_scenes PUBLIC rockfill_cases)
 if(ROCKFILL_WITH_COUPLING)
   # only the coupled scene creates FE bodies or initialises MPI/PETSc
   add_library(rockfill_scenes_coupled STATIC

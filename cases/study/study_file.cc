@@ -1,0 +1,467 @@
+// The study file: subsection study (the base scene, the reference, the
+// metric...), subsection all variants and one subsection per variant,
+// read and checked with one line per problem.
+#include <cases/study/study_steps.h>
+
+#include <cases/input/input_error.h>
+#include <cases/input/scene_file.h>
+#include <cases/scenes/registry.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace rockfill::cases::study
+{
+  namespace fs = std::filesystem;
+
+  namespace
+  {
+    std::string
+    folder_name(const std::string &name)
+    {
+      std::string s;
+      for (const char c : name)
+        s +=
+          std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' ?
+            c :
+            '_';
+      return s;
+    }
+
+    /// "sub/sub/name" of an override set inside a variant subsection
+    Assignment
+    as_override(const Assignment &a)
+    {
+      Assignment o = parse_override(a.name + "=" + a.value);
+      o.origin     = a.origin;
+      return o;
+    }
+
+    std::vector<std::string>
+    split_list(const std::string &text)
+    {
+      std::vector<std::string> out;
+      std::stringstream        s(text);
+      std::string              item;
+      while (std::getline(s, item, ','))
+        {
+          const auto b = item.find_first_not_of(" \t");
+          if (b == std::string::npos)
+            continue;
+          out.push_back(item.substr(b, item.find_last_not_of(" \t") - b + 1));
+        }
+      return out;
+    }
+
+    const std::set<std::string> study_keys = {"base scene",
+                                              "reference",
+                                              "metric",
+                                              "error measure",
+                                              "history file",
+                                              "stages file",
+                                              "strain column",
+                                              "stress column",
+                                              "stage column",
+                                              "target column",
+                                              "scalars",
+                                              "value key",
+                                              "analytic key",
+                                              "parallel jobs",
+                                              "variant plots",
+                                              "output directory",
+                                              "name"};
+
+    /// The parameters of subsection study as given, and where.
+    struct StudySettings
+    {
+      std::map<std::string, std::string> values, origin;
+
+      std::string
+      get(const std::string &key, const std::string &fallback) const
+      {
+        const auto it = values.find(key);
+        return it == values.end() ? fallback : it->second;
+      }
+
+      std::string
+      origin_of(const std::string &key) const
+      {
+        const auto it = origin.find(key);
+        return it == origin.end() ? std::string() : it->second;
+      }
+    };
+
+    // ---- the statements -------------------------------------------------
+
+    void
+    add_study_parameter(const Assignment &a,
+                        StudySettings    &settings,
+                        ErrorList        &errors)
+    {
+      if (!study_keys.count(a.name))
+        {
+          std::string allowed;
+          for (const auto &k : study_keys)
+            allowed += (allowed.empty() ? "" : ", ") + k;
+          errors.add(a.origin + ": unknown parameter 'study/" + a.name +
+                     "'; allowed: " + allowed);
+        }
+      settings.values[a.name] = a.value;
+      settings.origin[a.name] = a.origin;
+    }
+
+    /// An override of variant `name` (the variant made on its first one).
+    void
+    add_variant_override(const Assignment  &a,
+                         const std::string &name,
+                         Study             &st,
+                         ErrorList         &errors)
+    {
+      auto it = std::find_if(st.variants.begin(),
+                             st.variants.end(),
+                             [&](const Variant &v) { return v.name == name; });
+      if (it == st.variants.end())
+        {
+          st.variants.push_back({});
+          st.variants.back().name = name;
+          it                      = st.variants.end() - 1;
+        }
+      try
+        {
+          it->overrides.push_back(as_override(a));
+        }
+      catch (const InputError &e)
+        {
+          errors.add(a.origin + ": " + e.what());
+        }
+    }
+
+    /// A statement of the study file to the study, all variants or its
+    /// variant.
+    void
+    add_statement(const Assignment &a,
+                  Study            &st,
+                  StudySettings    &settings,
+                  ErrorList        &errors)
+    {
+      const std::string top =
+        a.subsections.empty() ? "" : a.subsections.front();
+      if (a.subsections.size() == 1 && top == "study")
+        add_study_parameter(a, settings, errors);
+      else if (a.subsections.size() == 1 && top == "all variants")
+        st.common.push_back(as_override(a));
+      else if (a.subsections.size() == 1 && top.rfind("variant ", 0) == 0)
+        add_variant_override(a, top.substr(8), st, errors);
+      else
+        errors.add(a.origin + ": '" + a.path() +
+                   "' is outside the study's subsections; allowed: "
+                   "'subsection study', 'subsection all variants', "
+                   "'subsection variant NAME' (overrides as "
+                   "'set sub/parameter = value')");
+    }
+
+    // ---- the settings of subsection study -------------------------------
+
+    void
+    settle_base_scene(Study               &st,
+                      const StudySettings &settings,
+                      const std::string   &path,
+                      const std::string   &base_override,
+                      ErrorList           &errors)
+    {
+      const std::string base =
+        base_override.empty() ? settings.get("base scene", "") : base_override;
+      if (!base_override.empty())
+        {
+          // --base: relative to the working folder
+          st.base_scene = base;
+          if (!fs::is_regular_file(base))
+            errors.add("--base '" + base + "': no such file");
+        }
+      else if (base.empty())
+        errors.add(path +
+                   ": parameter 'study/base scene' is missing (the scene "
+                   "file whose variants are run)");
+      else
+        {
+          st.base_scene =
+            fs::path(base).is_absolute() || st.directory.empty() ?
+              base :
+              (fs::path(st.directory) / base).lexically_normal().string();
+          if (!fs::is_regular_file(st.base_scene))
+            errors.add(settings.origin_of("base scene") +
+                       ": parameter 'study/base scene' = '" + base +
+                       "': no such file (" + st.base_scene + ")");
+        }
+    }
+
+    void
+    settle_reference(Study               &st,
+                     const StudySettings &settings,
+                     const std::string   &path,
+                     ErrorList           &errors)
+    {
+      st.reference = settings.get("reference", "");
+      if (st.reference.empty())
+        {
+          errors.add(path +
+                     ": parameter 'study/reference' is missing (the name of "
+                     "the most accurate variant)");
+          return;
+        }
+      const auto it =
+        std::find_if(st.variants.begin(),
+                     st.variants.end(),
+                     [&](const Variant &v) { return v.name == st.reference; });
+      if (it == st.variants.end())
+        {
+          std::string names;
+          for (const auto &v : st.variants)
+            names += (names.empty() ? "" : ", ") + v.name;
+          errors.add(settings.origin_of("reference") +
+                     ": parameter 'study/reference' = '" + st.reference +
+                     "' is not a variant; variants: " + names);
+        }
+      else
+        st.ref_index = it - st.variants.begin();
+    }
+
+    /// The metric, the files and columns it reads, the output directory
+    /// and the name.
+    void
+    read_metric_settings(Study               &st,
+                         const StudySettings &settings,
+                         ErrorList           &errors)
+    {
+      const auto get = [&](const std::string &k, const std::string &fallback) {
+        return settings.get(k, fallback);
+      };
+      st.metric = get("metric", "auto");
+      if (st.metric != "auto" && st.metric != "curve" &&
+          st.metric != "scalars" && st.metric != "analytic")
+        errors.add(settings.origin_of("metric") +
+                   ": parameter 'study/metric' = '" + st.metric +
+                   "' is not allowed; allowed: auto, curve, scalars, analytic");
+      st.measure             = get("error measure", "");
+      st.history_file        = get("history file", st.history_file);
+      st.stages_file         = get("stages file", st.stages_file);
+      st.curve.strain_column = get("strain column", "");
+      st.curve.stress_column = get("stress column", "");
+      st.curve.stage_column  = get("stage column", st.curve.stage_column);
+      st.curve.target_column = get("target column", st.curve.target_column);
+      st.scalars             = split_list(get("scalars", ""));
+      st.value_key           = get("value key", "");
+      st.analytic_key        = get("analytic key", "");
+      st.output              = get("output directory", "");
+      st.name                = get("name", st.name);
+    }
+
+    void
+    read_parallel_jobs(Study               &st,
+                       const StudySettings &settings,
+                       ErrorList           &errors)
+    {
+      const std::string j   = settings.get("parallel jobs", "1");
+      char             *end = nullptr;
+      const long        n   = std::strtol(j.c_str(), &end, 10);
+      if (end == j.c_str() || *end != '\0' || n < 1 || n > 256)
+        errors.add(settings.origin_of("parallel jobs") +
+                   ": parameter 'study/parallel jobs' = '" + j +
+                   "' is not allowed; allowed: an integer 1..256 (1 = one "
+                   "variant at a time, timed)");
+      else
+        st.jobs = n;
+    }
+
+    void
+    read_variant_plots(Study               &st,
+                       const StudySettings &settings,
+                       ErrorList           &errors)
+    {
+      const std::string p = settings.get("variant plots", "false");
+      if (p != "true" && p != "false")
+        errors.add(settings.origin_of("variant plots") +
+                   ": parameter 'study/variant plots' = '" + p +
+                   "' is not allowed; allowed: true, false");
+      st.plots = p == "true";
+    }
+
+    void
+    settle_folders(Study &st, const std::string &path, ErrorList &errors)
+    {
+      std::set<std::string> folders;
+      for (auto &v : st.variants)
+        {
+          v.folder = folder_name(v.name);
+          if (!folders.insert(v.folder).second)
+            errors.add(path + ": variant '" + v.name +
+                       "' has the folder name '" + v.folder +
+                       "' of another variant; rename it");
+        }
+    }
+
+    // ---- the variants' scenes and the metric ----------------------------
+
+    /// The scene type of a variant, its parameters read as `rockfill run`
+    /// reads them (InputError for a bad override).
+    std::string
+    variant_scene_type(const std::vector<Assignment> &base,
+                       const Study                   &st,
+                       const Variant                 &v)
+    {
+      auto a = base;
+      a.insert(a.end(), st.common.begin(), st.common.end());
+      a.insert(a.end(), v.overrides.begin(), v.overrides.end());
+      const std::string type =
+        assigned_value(a, "scene/type", scene_types().front());
+      auto                     scene = create_scene(type);
+      CommonParameters         common;
+      dealii::ParameterHandler prm;
+      common.declare(prm);
+      scene->declare_parameters(prm);
+      apply_assignments(prm, a);
+      scene->parse_parameters(prm);
+      return type;
+    }
+
+    void
+    check_variant_scenes(Study &st)
+    {
+      const auto base = read_scene_file(st.base_scene);
+      ErrorList  errors;
+      for (const auto &v : st.variants)
+        try
+          {
+            st.base_type = variant_scene_type(base, st, v);
+          }
+        catch (const InputError &e)
+          {
+            for (const auto &l : e.lines())
+              errors.add("variant '" + v.name + "': " + l);
+          }
+      errors.throw_if_any();
+    }
+
+    /// metric auto: curve for the oedometer and the box, else scalars
+    void
+    settle_automatic_metric(Study &st)
+    {
+      const std::string &type = st.base_type;
+      if (st.metric == "auto")
+        {
+          if (type == "oedometer" || type == "box")
+            st.metric = "curve";
+          else if (type == "crushing campaign")
+            st.metric = "scalars";
+          else
+            st.metric = "scalars";
+        }
+    }
+
+    void
+    settle_curve_metric(Study &st, ErrorList &errors)
+    {
+      const bool box = st.base_type == "box";
+      if (st.curve.strain_column.empty())
+        st.curve.strain_column = box ? "top_wall_y_m" : "axial_strain";
+      if (st.curve.stress_column.empty())
+        st.curve.stress_column = box ? "top_wall_stress_Pa" : "top_stress_Pa";
+      if (st.measure.empty())
+        st.measure = "stress L2";
+      const std::set<std::string> ok = {"stress L2",
+                                        "stress max",
+                                        "strain L2",
+                                        "strain max"};
+      if (!ok.count(st.measure))
+        errors.add(st.file + ": parameter 'study/error measure' = '" +
+                   st.measure +
+                   "' is not allowed for metric curve; allowed: stress L2, "
+                   "stress max, strain L2, strain max");
+    }
+
+    void
+    settle_scalars_metric(Study &st, ErrorList &errors)
+    {
+      const std::string &type = st.base_type;
+      if (st.scalars.empty() && type == "crushing campaign")
+        st.scalars = {"results/statistics/pooled/regression/sigma0_Pa",
+                      "results/statistics/pooled/regression/m"};
+      if (st.scalars.empty() && type == "crushing")
+        st.scalars = {"results/F_f_N"};
+      if (st.scalars.empty())
+        errors.add(st.file + ": parameter 'study/scalars' is missing: the "
+                             "summary.json keys to compare (e.g. "
+                             "results/peak_stress_Pa)");
+      if (st.measure.empty())
+        st.measure = "max";
+      if (st.measure != "max" &&
+          !std::count(st.scalars.begin(), st.scalars.end(), st.measure))
+        errors.add(st.file + ": parameter 'study/error measure' = '" +
+                   st.measure +
+                   "' is not allowed for metric scalars; allowed: max (the "
+                   "largest relative difference) or one of the scalars");
+    }
+
+    void
+    settle_analytic_metric(Study &st, ErrorList &errors)
+    {
+      if (st.value_key.empty() || st.analytic_key.empty())
+        errors.add(st.file + ": metric analytic needs 'study/value key' and "
+                             "'study/analytic key' (summary.json paths of the "
+                             "computed value and of the analytic solution)");
+      st.measure = "analytic";
+    }
+  } // namespace
+
+  Study
+  read_study(const std::string &path, const std::string &base_override)
+  {
+    if (!fs::is_regular_file(path))
+      throw InputError("study file '" + path +
+                       "' does not exist or is not a file");
+    const auto all = read_scene_file(path);
+    Study      st;
+    st.file      = path;
+    st.directory = fs::path(path).parent_path().string();
+    st.name      = fs::path(path).stem().string();
+    ErrorList     errors;
+    StudySettings settings;
+    for (const auto &a : all)
+      add_statement(a, st, settings, errors);
+    // empty variant subsections set nothing and are invisible to the
+    // reader: the reference must still name a variant that sets something
+    settle_base_scene(st, settings, path, base_override, errors);
+    if (st.variants.size() < 2)
+      errors.add(path +
+                 ": a study needs at least two variants ('subsection "
+                 "variant NAME' with overrides); found " +
+                 std::to_string(st.variants.size()));
+    settle_reference(st, settings, path, errors);
+    read_metric_settings(st, settings, errors);
+    read_parallel_jobs(st, settings, errors);
+    read_variant_plots(st, settings, errors);
+    settle_folders(st, path, errors);
+    errors.throw_if_any();
+    return st;
+  }
+
+  void
+  validate(Study &st)
+  {
+    check_variant_scenes(st);
+    settle_automatic_metric(st);
+    ErrorList errors;
+    if (st.metric == "curve")
+      settle_curve_metric(st, errors);
+    else if (st.metric == "scalars")
+      settle_scalars_metric(st, errors);
+    else // analytic
+      settle_analytic_metric(st, errors);
+    errors.throw_if_any();
+  }
+} // namespace rockfill::cases::study

@@ -1,0 +1,308 @@
+// The outputs of a study: study.csv (one row per variant), study.json
+// (the study, its metric's definition and every variant), the plot of
+// error against wall-clock, and the table of results on stdout.
+#include <cases/study/study_steps.h>
+
+#include <cases/io/plot.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+namespace rockfill::cases::study
+{
+  namespace
+  {
+    /// a CSV field: quoted (RFC 4180) if it holds a comma or a quote
+    std::string
+    csv_text(const std::string &s)
+    {
+      if (s.find_first_of(",\"") == std::string::npos)
+        return s;
+      std::string q = "\"";
+      for (const char c : s)
+        q += c == '"' ? std::string("\"\"") : std::string(1, c);
+      return q + "\"";
+    }
+
+    /// Wall-clock and error of every variant, and whether it is on the
+    /// Pareto front of the two.
+    struct TimeAndError
+    {
+      std::vector<double> time, error;
+      std::vector<bool>   front;
+    };
+
+    TimeAndError
+    time_and_error(const Study &st)
+    {
+      const std::size_t n = st.variants.size();
+      TimeAndError      p;
+      p.time.resize(n);
+      p.error.resize(n);
+      for (std::size_t k = 0; k < n; ++k)
+        {
+          p.time[k]  = st.variants[k].run_total;
+          p.error[k] = st.variants[k].error;
+        }
+      p.front = pareto_front(p.time, p.error);
+      return p;
+    }
+
+    /// the error measures, in the order of the first variant that has them
+    std::vector<std::string>
+    error_measures(const Study &st)
+    {
+      std::vector<std::string> measures;
+      for (const auto &v : st.variants)
+        for (const auto &[m, x] : v.errors)
+          if (std::find(measures.begin(), measures.end(), m) == measures.end())
+            measures.push_back(m);
+      return measures;
+    }
+
+    /// "stress L2" -> "error_stress_l2"
+    std::string
+    error_column(std::string m)
+    {
+      for (auto &c : m)
+        c = std::isalnum(static_cast<unsigned char>(c)) ? std::tolower(c) : '_';
+      return "error_" + m;
+    }
+
+    void
+    write_study_csv(OutputFolder       &folder,
+                    const Study        &st,
+                    const TimeAndError &p)
+    {
+      const auto measures = error_measures(st);
+      folder.write("study.csv", [&](std::ostream &o) {
+        o.precision(10);
+        o << "variant,status,reference,wall_clock_s,process_wall_clock_s,error";
+        for (const auto &m : measures)
+          o << "," << error_column(m);
+        o << ",pareto\n";
+        for (std::size_t k = 0; k < st.variants.size(); ++k)
+          {
+            const auto &v = st.variants[k];
+            o << csv_text(v.name) << "," << (v.ok ? "ok" : "failed") << ","
+              << (k == st.ref_index) << "," << v.run_total << ","
+              << v.wall_clock << "," << v.error;
+            for (const auto &m : measures)
+              {
+                const auto it = v.errors.find(m);
+                o << "," << (it == v.errors.end() ? std::nan("") : it->second);
+              }
+            o << "," << int(p.front[k]) << "\n";
+          }
+      });
+    }
+
+    /// the plot's data: error > 0 only (log axes); the front in time order
+    void
+    write_plot_csv(OutputFolder &folder, const TimeAndError &p)
+    {
+      const auto              &t = p.time, &e = p.error;
+      std::vector<std::size_t> order(t.size());
+      for (std::size_t k = 0; k < t.size(); ++k)
+        order[k] = k;
+      std::sort(order.begin(), order.end(), [&](auto a, auto b) {
+        return t[a] < t[b];
+      });
+      folder.write("study_plot.csv", [&](std::ostream &o) {
+        o.precision(10);
+        o << "wall_clock_s,error,pareto\n";
+        for (const auto k : order)
+          if (std::isfinite(t[k]) && std::isfinite(e[k]) && e[k] > 0)
+            o << t[k] << "," << e[k] << "," << int(p.front[k]) << "\n";
+      });
+    }
+
+    /// study.json's metric_definition: what the errors of the metric are
+    void
+    describe_metric(const JsonNode &doc, const Study &st)
+    {
+      if (st.metric == "curve")
+        {
+          doc.set("history",
+                  st.history_file + ": " + st.curve.stress_column +
+                    " against " + st.curve.strain_column);
+          doc.set("branches",
+                  "a new branch where the stage targets (" +
+                    st.curve.target_column + " of " + st.curve.stage_column +
+                    ") change direction");
+          doc.set("stress_L2",
+                  "sqrt(sum d_i^2 / sum s_ref(e_i)^2), d_i = s_i - s_ref(e_i), "
+                  "s_ref interpolated linearly on the reference branch sorted "
+                  "by strain; rows outside its strain range not compared");
+          doc.set("stress_max",
+                  "max |d_i| / max |s_ref(e_i)| (stress_max_Pa: max |d_i|)");
+          doc.set("strain_L2",
+                  st.stages_file + ": sqrt(sum (e_k - e_ref,k)^2 / sum "
+                                   "e_ref,k^2) over the stage ends k");
+          doc.set("strain_max",
+                  "max |e_k - e_ref,k| / max |e_ref,k| (strain_max_abs: "
+                  "max |e_k - e_ref,k|)");
+        }
+      else if (st.metric == "scalars")
+        {
+          JsonNode keys = doc["scalars"];
+          keys.assign(Json::array());
+          for (const auto &s : st.scalars)
+            keys.push(s);
+          doc.set("error",
+                  "|x/x_ref - 1| per scalar; the headline error is " +
+                    st.measure);
+        }
+      else
+        doc.set("error",
+                "|" + st.value_key + " / " + st.analytic_key +
+                  " - 1| of each variant");
+    }
+
+    /// study.json's entry of a variant
+    Json
+    variant_json(const Variant &v, const bool pareto)
+    {
+      Json vj         = Json::object();
+      vj["name"]      = (v.name);
+      vj["folder"]    = ("variants/" + v.folder);
+      vj["overrides"] = Json::object();
+      for (const auto &a : v.overrides)
+        vj["overrides"][a.path()] = a.value;
+      vj["status"] = (v.ok ? "ok" : "failed");
+      if (!v.reason.empty())
+        vj["reason"] = (v.reason);
+      vj["exit_status"]          = (v.exit_status);
+      vj["wall_clock_s"]         = (v.run_total);
+      vj["process_wall_clock_s"] = (v.wall_clock);
+      vj["reused"]               = (v.reused);
+      vj["error"]                = (v.error);
+      vj["errors"]               = Json::object();
+      for (const auto &[m, x] : v.errors)
+        vj["errors"][m] = x;
+      vj["pareto"] = (pareto);
+      return vj;
+    }
+
+    void
+    write_study_json(OutputFolder       &folder,
+                     const Study        &st,
+                     const bool          timed,
+                     const std::string  &command,
+                     const std::string  &exe,
+                     const TimeAndError &p)
+    {
+      Json j             = Json::object();
+      j["program"]       = ("rockfill study");
+      j["command"]       = (command);
+      j["study_file"]    = (st.file);
+      j["base_scene"]    = (st.base_scene);
+      j["scene_type"]    = (st.base_type);
+      j["executable"]    = (exe);
+      j["reference"]     = (st.reference);
+      j["metric"]        = (st.metric);
+      j["error_measure"] = (st.measure);
+      j["wall_clock_definition"] =
+        ("wall_clock_s: the variant's own summary.json timings_s/total (scene "
+         "parsing to the last file written); process_wall_clock_s adds the "
+         "start-up of the rockfill process");
+      j["timing"] =
+        (timed ? "variants run one at a time: wall-clocks comparable" :
+                 "variants run " + std::to_string(st.jobs) +
+                   " at a time: wall-clocks NOT comparable (untimed)");
+      describe_metric(JsonNode(j)["metric_definition"], st);
+      JsonNode vs = JsonNode(j)["variants"];
+      vs.assign(Json::array());
+      for (std::size_t k = 0; k < st.variants.size(); ++k)
+        vs.push(variant_json(st.variants[k], bool(p.front[k])));
+      folder.write("study.json",
+                   [&](std::ostream &o) { o << j.dump(2) << "\n"; });
+    }
+
+    /// log-log plot, the Pareto front joined, the reference as a line
+    void
+    write_plot(OutputFolder       &folder,
+               const Study        &st,
+               const TimeAndError &p,
+               const bool          timed)
+    {
+      const auto        &t = p.time, &e = p.error;
+      std::ostringstream g;
+      g << "set grid\nset logscale xy\nset key outside right top\n"
+        << "set title 'Study " << st.name << ": error (" << st.measure
+        << ") against wall-clock" << (timed ? "" : " (untimed: parallel runs)")
+        << "'\n"
+        << "set xlabel 'wall-clock (s)'\nset ylabel 'error against reference ("
+        << st.measure << ")'\n";
+      if (std::isfinite(t[st.ref_index]))
+        g << "set arrow from " << t[st.ref_index] << ", graph 0 to "
+          << t[st.ref_index] << ", graph 1 nohead dt 2 lc rgb 'gray40'\n"
+          << "set label 'reference " << st.reference << " (error 0)' at "
+          << t[st.ref_index] << ", graph 0.95 right offset -0.5,0\n";
+      for (std::size_t k = 0; k < t.size(); ++k)
+        if (std::isfinite(t[k]) && std::isfinite(e[k]) && e[k] > 0)
+          g << "set label " << Json(st.variants[k].name).dump() << " at "
+            << t[k] << "," << e[k] << " offset 0.7,0.5 font ',9'\n";
+      g << "plot 'study_plot.csv' every ::1 using 1:2 with points pt 7 ps 1.3 "
+           "lc rgb 'gray50' title 'variants', \\\n"
+           "  '' every ::1 using 1:($3 > 0 ? $2 : 1/0) with linespoints pt 6 "
+           "ps 2 lw 2 "
+           "lc rgb 'red' title 'Pareto front'\n";
+      std::string msg;
+      if (!make_custom_plot(folder, "error_vs_time.png", g.str(), msg))
+        std::cerr << "rockfill study: " << msg << "\n";
+    }
+  } // namespace
+
+  void
+  write_outputs(const Study       &st,
+                OutputFolder      &folder,
+                const bool         timed,
+                const std::string &command,
+                const std::string &exe)
+  {
+    const TimeAndError p = time_and_error(st);
+    write_study_csv(folder, st, p);
+    write_plot_csv(folder, p);
+    write_study_json(folder, st, timed, command, exe, p);
+    write_plot(folder, st, p, timed);
+  }
+
+  bool
+  print_results(const Study &st, const bool timed, const std::string &out_dir)
+  {
+    std::cout << "rockfill study: " << (timed ? "timed" : "untimed (parallel)")
+              << " results (error = " << st.measure << " against '"
+              << st.reference << "'):\n";
+    std::printf("  %-24s %-7s %12s %12s %s\n",
+                "variant",
+                "status",
+                "wall_clock_s",
+                "error",
+                "pareto");
+    const auto front  = time_and_error(st).front;
+    bool       all_ok = true;
+    for (std::size_t k = 0; k < st.variants.size(); ++k)
+      {
+        const auto &v = st.variants[k];
+        all_ok        = all_ok && v.ok;
+        std::printf("  %-24s %-7s %12.4g %12.4g %s%s\n",
+                    v.name.c_str(),
+                    v.ok ? "ok" : "failed",
+                    v.run_total,
+                    v.error,
+                    front[k] ? "*" : "",
+                    k == st.ref_index ? " (reference)" : "");
+        if (!v.ok)
+          std::printf("      reason: %s\n", v.reason.c_str());
+      }
+    std::fflush(stdout);
+    std::cout << "rockfill study: results in " << out_dir
+              << "/: study.csv study.json error_vs_time.png variants/\n";
+    return all_ok;
+  }
+} // namespace rockfill::cases::study

@@ -1,0 +1,250 @@
+// Running a study's variants: each one a `rockfill run` process of its
+// own, st.jobs at once, its output in a log file beside its folder.
+#include <cases/study/study_steps.h>
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+
+extern char **environ;
+
+namespace rockfill::cases::study
+{
+  namespace fs = std::filesystem;
+
+  namespace
+  {
+    using Clock = std::chrono::steady_clock;
+
+    struct Process
+    {
+      pid_t             pid = -1;
+      std::size_t       variant;
+      Clock::time_point start;
+    };
+
+    pid_t
+    spawn(const std::vector<std::string> &args, const std::string &log)
+    {
+      std::vector<char *> argv;
+      for (const auto &a : args)
+        argv.push_back(const_cast<char *>(a.c_str()));
+      argv.push_back(nullptr);
+      posix_spawn_file_actions_t fa;
+      posix_spawn_file_actions_init(&fa);
+      posix_spawn_file_actions_addopen(
+        &fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      posix_spawn_file_actions_adddup2(&fa, 1, 2);
+      pid_t     pid = -1;
+      const int rc =
+        posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ);
+      posix_spawn_file_actions_destroy(&fa);
+      if (rc != 0)
+        throw std::runtime_error("cannot start " + args[0]);
+      return pid;
+    }
+
+    /// Whether a variant's folder holds a finished run (summary.json status
+    /// ok) that the same command wrote: `rockfill study --reuse` reads such
+    /// a variant back instead of running it again.
+    bool
+    finished_by(const std::string &dir,
+                const std::string &command_file,
+                const std::string &command)
+    {
+      std::ifstream in(command_file);
+      if (!in)
+        return false;
+      std::stringstream old;
+      old << in.rdbuf();
+      if (old.str() != command)
+        return false;
+      try
+        {
+          const Json t = read_summary(fs::path(dir) / "summary.json");
+          return t.value("status", std::string()) == "ok";
+        }
+      catch (const std::exception &)
+        {
+          return false;
+        }
+    }
+
+    /// The `rockfill run` arguments of a variant: the base scene, the
+    /// overrides of all variants, then its own.
+    std::vector<std::string>
+    run_arguments(const Study       &st,
+                  const Variant     &v,
+                  const std::string &exe,
+                  const std::string &dir)
+    {
+      std::vector<std::string> args = {
+        exe, "run", st.base_scene, "--output", dir, "--quiet"};
+      // variants at once share the cores: one thread each (several
+      // multithreaded runs on the same cores wait at every barrier)
+      if (st.jobs > 1)
+        {
+          args.push_back("--threads");
+          args.push_back("1");
+        }
+      auto add = [&](const Assignment &a) {
+        args.push_back("--set");
+        args.push_back(a.path() + "=" + a.value);
+      };
+      for (const auto &a : st.common)
+        add(a);
+      for (const auto &a : v.overrides)
+        add(a);
+      if (!st.plots)
+        args.insert(args.end(), {"--set", "output/plots=false"});
+      return args;
+    }
+
+    /// The command as logs/<folder>.command.txt keeps it (--reuse compares
+    /// it with the command of a new run).
+    std::string
+    command_text(const std::vector<std::string> &args)
+    {
+      std::string command;
+      for (const auto &a : args)
+        command += "'" + a + "' ";
+      return command + "\n";
+    }
+
+    /// Starts the variants in order, at most st.jobs at once, and waits for
+    /// them.
+    class VariantRunner
+    {
+    public:
+      VariantRunner(Study             &st,
+                    const std::string &exe,
+                    const std::string &out_dir,
+                    const bool         quiet,
+                    const bool         reuse)
+          : st_(st)
+          , exe_(exe)
+          , out_dir_(out_dir)
+          , quiet_(quiet)
+          , reuse_(reuse)
+          , n_(st.variants.size())
+      {
+      }
+
+      void
+      run()
+      {
+        while (done_ < n_)
+          {
+            while (next_ < n_ && running_.size() < st_.jobs)
+              start_next();
+            if (running_.empty())
+              continue; // every variant left was reused
+            wait_for_one();
+          }
+      }
+
+    private:
+      /// Starts the next variant, or reads it back (--reuse).
+      void
+      start_next()
+      {
+        Variant          &v = st_.variants[next_];
+        const std::string dir =
+          (fs::path(out_dir_) / "variants" / v.folder).string();
+        // the variant's folder is rockfill run's own (it refuses a
+        // folder with foreign files): the log and command go beside
+        const fs::path logs = fs::path(out_dir_) / "logs";
+        fs::create_directories(logs);
+        const std::vector<std::string> args = run_arguments(st_, v, exe_, dir);
+        const std::string              command = command_text(args);
+        const fs::path command_file = logs / (v.folder + ".command.txt");
+        if (reuse_ && finished_by(dir, command_file.string(), command))
+          {
+            reused(v);
+            ++next_;
+            return;
+          }
+        {
+          std::ofstream cmd(command_file);
+          cmd << command;
+        }
+        running_.push_back({spawn(args, (logs / (v.folder + ".log")).string()),
+                            next_,
+                            Clock::now()});
+        ++next_;
+      }
+
+      /// Its figures (wall-clock from its own summary.json) are read back
+      /// by compute_errors().
+      void
+      reused(Variant &v)
+      {
+        v.exit_status = 0;
+        v.reused      = true;
+        ++done_;
+        if (!quiet_)
+          std::cout << "rockfill study: [" << done_ << "/" << n_
+                    << "] variant '" << v.name
+                    << "': reused (finished by the same command)\n"
+                    << std::flush;
+      }
+
+      void
+      wait_for_one()
+      {
+        int         raw = 0;
+        const pid_t pid = waitpid(-1, &raw, 0);
+        if (pid < 0)
+          throw std::runtime_error("waitpid failed");
+        const auto it =
+          std::find_if(running_.begin(), running_.end(), [&](const Process &p) {
+            return p.pid == pid;
+          });
+        if (it == running_.end())
+          return;
+        finish(*it, raw);
+        running_.erase(it);
+      }
+
+      void
+      finish(const Process &p, const int raw)
+      {
+        Variant &v = st_.variants[p.variant];
+        v.wall_clock =
+          std::chrono::duration<double>(Clock::now() - p.start).count();
+        v.exit_status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+        ++done_;
+        if (!quiet_)
+          std::cout << "rockfill study: [" << done_ << "/" << n_
+                    << "] variant '" << v.name << "': exit " << v.exit_status
+                    << ", " << v.wall_clock << " s\n"
+                    << std::flush;
+      }
+
+      Study               &st_;
+      const std::string   &exe_, &out_dir_;
+      const bool           quiet_, reuse_;
+      const std::size_t    n_;
+      std::vector<Process> running_;
+      std::size_t          next_ = 0, done_ = 0;
+    };
+  } // namespace
+
+  void
+  run_variants(Study             &st,
+               const std::string &exe,
+               const std::string &out_dir,
+               const bool         quiet,
+               const bool         reuse)
+  {
+    VariantRunner(st, exe, out_dir, quiet, reuse).run();
+  }
+} // namespace rockfill::cases::study

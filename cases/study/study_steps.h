@@ -1,0 +1,102 @@
+// The steps of `rockfill study` and the study they share. run_study()
+// (study.cc) takes them in order: the study file read and checked
+// (study_file.cc), the variants run (study_runner.cc), their errors
+// against the reference (study_errors.cc, with the metrics of
+// study_metrics.cc), the results written (study_outputs.cc).
+#pragma once
+
+#include <cases/input/scene_file.h>
+#include <cases/io/json.h>
+#include <cases/io/output_folder.h>
+#include <cases/study/study.h>
+
+#include <cmath>
+#include <cstddef>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace rockfill::cases::study
+{
+  struct Variant
+  {
+    std::string             name, folder;
+    std::vector<Assignment> overrides; ///< with the study file as origin
+    // results
+    int         exit_status = -1;
+    bool        reused      = false; ///< read back (--reuse), not run
+    bool        ok          = false;
+    std::string reason;
+    double      wall_clock = std::nan(""), run_total = std::nan("");
+    std::map<std::string, double> errors; ///< measure -> value
+    double error = std::nan("");          ///< the headline measure
+  };
+
+  struct Study
+  {
+    std::string     file, directory, name, base_scene, base_type, reference;
+    std::string     metric       = "auto", measure, output;
+    std::string     history_file = "history.csv", stages_file = "stages.csv";
+    CurveMetricSpec curve;
+    std::vector<std::string> scalars;
+    std::string              value_key, analytic_key;
+    unsigned                 jobs  = 1;
+    bool                     plots = false;
+    std::vector<Assignment>  common;
+    std::vector<Variant>     variants;
+    std::size_t              ref_index = 0;
+  };
+
+  // ---- study_file.cc ------------------------------------------------------
+
+  /// Reads the study file: subsection study, the overrides of all variants
+  /// and of each variant. Every problem is thrown together (InputError).
+  /// `base_override` (--base) replaces the base scene.
+  Study
+  read_study(const std::string &path, const std::string &base_override);
+
+  /// Reads every variant's scene as `rockfill run` would (bad overrides
+  /// are bad input of the study) and settles the metric.
+  void
+  validate(Study &st);
+
+  // ---- study_runner.cc ----------------------------------------------------
+
+  /// Runs every variant as its own `rockfill run` process into
+  /// out_dir/variants/<folder>, st.jobs at once (logs and commands in
+  /// out_dir/logs); `reuse`: a variant that the same command finished is
+  /// read back instead. Sets each variant's exit status and wall-clock.
+  void
+  run_variants(Study             &st,
+               const std::string &exe,
+               const std::string &out_dir,
+               bool               quiet,
+               bool               reuse);
+
+  // ---- study_errors.cc ----------------------------------------------------
+
+  /// summary.json of a variant's folder (InputError-free: throws
+  /// std::exception when missing or not JSON).
+  Json
+  read_summary(const std::filesystem::path &file);
+
+  /// Reads every variant's summary.json (status, reason, run time) and
+  /// computes its errors against the reference with the study's metric.
+  void
+  compute_errors(Study &st, const std::string &out_dir);
+
+  // ---- study_outputs.cc ---------------------------------------------------
+
+  /// study.csv, study_plot.csv, study.json and error_vs_time.png.
+  void
+  write_outputs(const Study       &st,
+                OutputFolder      &folder,
+                bool               timed,
+                const std::string &command,
+                const std::string &exe);
+
+  /// The table of results on stdout; whether every variant ran.
+  bool
+  print_results(const Study &st, bool timed, const std::string &out_dir);
+} // namespace rockfill::cases::study
