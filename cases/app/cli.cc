@@ -44,26 +44,27 @@ namespace rockfill::cases
       std::string threads, checkpoint_every, jobs, plotting = "mean rank";
     };
 
-    /// The commands and options (the one place they are declared).
+    /// --checkpoint-every and --threads, options of run and resume
     void
-    declare(CLI::App &app, CommandLine &c)
+    declare_run_options(CLI::App *s, CommandLine &c)
     {
-      app.allow_extras();
-      app.set_version_flag("--version", version_text(), "Print the version");
-      auto common_run = [&](CLI::App *s) {
-        s->add_option("--checkpoint-every",
-                      c.checkpoint_every,
-                      "Also write DIR/checkpoint.ckpt every SECONDS of wall "
-                      "clock (scenes with checkpoints); SIGINT/SIGTERM write "
-                      "one anyway")
-          ->type_name("SECONDS");
-        s->add_option("--threads",
-                      c.threads,
-                      "Threads of the DEM loops (default: OMP_NUM_THREADS, "
-                      "else all cores); a fixed N gives bitwise the same "
-                      "results, other N agree to round-off")
-          ->type_name("N");
-      };
+      s->add_option("--checkpoint-every",
+                    c.checkpoint_every,
+                    "Also write DIR/checkpoint.ckpt every SECONDS of wall "
+                    "clock (scenes with checkpoints); SIGINT/SIGTERM write "
+                    "one anyway")
+        ->type_name("SECONDS");
+      s->add_option("--threads",
+                    c.threads,
+                    "Threads of the DEM loops (default: OMP_NUM_THREADS, "
+                    "else all cores); a fixed N gives bitwise the same "
+                    "results, other N agree to round-off")
+        ->type_name("N");
+    }
+
+    void
+    declare_run(CLI::App &app, CommandLine &c)
+    {
       auto *run = app.add_subcommand(
         "run",
         "Runs a scene; results go to DIR (default: output/directory, or "
@@ -79,13 +80,17 @@ namespace rockfill::cases
                      "the scene file; may be repeated")
         ->type_name("P=V")
         ->allow_extra_args(false);
-      common_run(run);
+      declare_run_options(run, c);
       run->add_flag("--force",
                     c.run.force,
                     "Write into an output folder that holds another scene's "
                     "results (they are removed)");
       run->add_flag("--quiet", c.run.quiet, "No progress line");
+    }
 
+    void
+    declare_resume(CLI::App &app, CommandLine &c)
+    {
       auto *resume = app.add_subcommand(
         "resume",
         "Continues the stopped run in DIR from DIR/checkpoint.ckpt with the "
@@ -93,9 +98,13 @@ namespace rockfill::cases
         "(one thread: an uninterrupted run's files, bit for bit)");
       resume->add_option("folder", c.resume.folder, "The run's output folder")
         ->type_name("DIR");
-      common_run(resume);
+      declare_run_options(resume, c);
       resume->add_flag("--quiet", c.resume.quiet, "No progress line");
+    }
 
+    void
+    declare_print_parameters(CLI::App &app, CommandLine &c)
+    {
       auto *print = app.add_subcommand(
         "print-parameters",
         "Prints every parameter of the scene's type with its value, default, "
@@ -105,7 +114,11 @@ namespace rockfill::cases
       print->add_option("--set", c.print.sets, "As for run")
         ->type_name("P=V")
         ->allow_extra_args(false);
+    }
 
+    void
+    declare_weibull(CLI::App &app, CommandLine &c)
+    {
       auto *weibull = app.add_subcommand(
         "weibull",
         "Weibull statistics (regression and maximum likelihood with 95 % "
@@ -125,7 +138,11 @@ namespace rockfill::cases
                      c.plotting,
                      "mean rank | median rank | hazen")
         ->type_name("P");
+    }
 
+    void
+    declare_study(CLI::App &app, CommandLine &c)
+    {
       auto *study = app.add_subcommand(
         "study",
         "Runs the variants of a base scene (one at a time, timed; --jobs N "
@@ -148,6 +165,19 @@ namespace rockfill::cases
                       "A variant that a run of the same command finished "
                       "(status ok) is read back, not run again");
       study->add_flag("--quiet", c.study.quiet, "No progress lines");
+    }
+
+    /// The commands and options (the one place they are declared).
+    void
+    declare(CLI::App &app, CommandLine &c)
+    {
+      app.allow_extras();
+      app.set_version_flag("--version", version_text(), "Print the version");
+      declare_run(app, c);
+      declare_resume(app, c);
+      declare_print_parameters(app, c);
+      declare_weibull(app, c);
+      declare_study(app, c);
       for (auto *s : app.get_subcommands({}))
         s->allow_extras();
     }
