@@ -11,91 +11,115 @@ namespace rockfill::cases
   using dealii::ParameterHandler;
   namespace Patterns = dealii::Patterns;
 
+  namespace
+  {
+    /// Whether disks are grains, fragment tracking and the grain builder.
+    void
+    declare_grain_building(ParameterHandler &prm, GrainSceneParameters &p)
+    {
+      bind_parameter(prm,
+                     "enabled",
+                     p.enabled,
+                     "true: every disk of the packing is an exo-disk that "
+                     "becomes a crushable grain (bonded clumps of member "
+                     "disks); false: plain disks, no bond arrays at all",
+                     Patterns::Bool());
+      bind_parameter(prm,
+                     "track fragments",
+                     p.track_fragments,
+                     "Track fragments (groups of clumps still bonded) and "
+                     "write their count and the PSD; false: no tracking",
+                     Patterns::Bool());
+      bind_parameter(prm,
+                     "member radius ratio",
+                     p.builder.member_ratio,
+                     "Member disk radius / exo-disk radius (hexagonal close "
+                     "packing inside the exo-disk; 0.2 gives 19 members)",
+                     Patterns::Double(0.01, 1.0));
+      bind_parameter(prm,
+                     "clump size",
+                     p.builder.clump_size,
+                     "Target clump size (m); clumps grow while a member "
+                     "brings them closer to it",
+                     Patterns::Double(1e-6, 10.0));
+      bind_parameter(prm,
+                     "clump size tolerance",
+                     p.builder.clump_tolerance,
+                     "Tolerance on the clump size (m), reported per run",
+                     Patterns::Double(0.0, 10.0));
+      bind_parameter(
+        prm,
+        "clump size measure",
+        p.size_measure,
+        "equivalent diameter: 2 sqrt(sum r^2); extent: largest distance "
+        "between outer member edges",
+        Patterns::Selection("equivalent diameter|extent"));
+    }
+
+    /// The bond radius and stiffness.
+    void
+    declare_bond_stiffness(ParameterHandler &prm, GrainSceneParameters &p)
+    {
+      bind_parameter(prm,
+                     "bond radius multiplier",
+                     p.radius_multiplier,
+                     "lambda: bond radius = lambda min(r_a, r_b)",
+                     Patterns::Double(1e-3, 10.0));
+      bind_parameter(prm,
+                     "bond stiffness unit",
+                     p.stiffness_unit,
+                     "per bond: stiffness in N/m for the whole bond (the "
+                     "paper's values); per area: N/m^3",
+                     Patterns::Selection("per bond|per area"));
+      bind_parameter(prm,
+                     "bond normal stiffness",
+                     p.normal_stiffness,
+                     "Bond normal stiffness (N/m per bond or N/m^3)",
+                     Patterns::Double(0.0, 1e20));
+      bind_parameter(prm,
+                     "bond shear stiffness",
+                     p.shear_stiffness,
+                     "Bond shear stiffness (N/m per bond or N/m^3)",
+                     Patterns::Double(0.0, 1e20));
+    }
+
+    /// The bond strengths and their distribution.
+    void
+    declare_bond_strength(ParameterHandler &prm, GrainSceneParameters &p)
+    {
+      bind_parameter(prm,
+                     "bond tensile strength",
+                     p.tensile_strength,
+                     "Bond tensile (normal) strength sigma_c (Pa)",
+                     Patterns::Double(1e-12, 1e15));
+      bind_parameter(prm,
+                     "bond shear strength",
+                     p.shear_strength,
+                     "Bond shear strength tau_c (Pa)",
+                     Patterns::Double(1e-12, 1e15));
+      bind_parameter(prm,
+                     "strength distribution",
+                     p.distribution,
+                     "Bond strengths: constant; normal (mean = strength, "
+                     "std = spread x mean, redrawn if <= 0); weibull (scale "
+                     "= strength, modulus = spread). Drawn per bond, one "
+                     "factor for both strengths, from the scene seed",
+                     Patterns::Selection("constant|normal|weibull"));
+      bind_parameter(prm,
+                     "strength spread",
+                     p.spread,
+                     "normal: coefficient of variation; weibull: modulus",
+                     Patterns::Double(0.0, 1e3));
+    }
+  } // namespace
+
   void
   GrainSceneParameters::declare(ParameterHandler &prm)
   {
     prm.enter_subsection("grains");
-    bind_parameter(prm,
-                   "enabled",
-                   enabled,
-                   "true: every disk of the packing is an exo-disk that "
-                   "becomes a crushable grain (bonded clumps of member "
-                   "disks); false: plain disks, no bond arrays at all",
-                   Patterns::Bool());
-    bind_parameter(prm,
-                   "track fragments",
-                   track_fragments,
-                   "Track fragments (groups of clumps still bonded) and "
-                   "write their count and the PSD; false: no tracking",
-                   Patterns::Bool());
-    bind_parameter(prm,
-                   "member radius ratio",
-                   builder.member_ratio,
-                   "Member disk radius / exo-disk radius (hexagonal close "
-                   "packing inside the exo-disk; 0.2 gives 19 members)",
-                   Patterns::Double(0.01, 1.0));
-    bind_parameter(prm,
-                   "clump size",
-                   builder.clump_size,
-                   "Target clump size (m); clumps grow while a member "
-                   "brings them closer to it",
-                   Patterns::Double(1e-6, 10.0));
-    bind_parameter(prm,
-                   "clump size tolerance",
-                   builder.clump_tolerance,
-                   "Tolerance on the clump size (m), reported per run",
-                   Patterns::Double(0.0, 10.0));
-    bind_parameter(
-      prm,
-      "clump size measure",
-      size_measure,
-      "equivalent diameter: 2 sqrt(sum r^2); extent: largest distance "
-      "between outer member edges",
-      Patterns::Selection("equivalent diameter|extent"));
-    bind_parameter(prm,
-                   "bond radius multiplier",
-                   radius_multiplier,
-                   "lambda: bond radius = lambda min(r_a, r_b)",
-                   Patterns::Double(1e-3, 10.0));
-    bind_parameter(prm,
-                   "bond stiffness unit",
-                   stiffness_unit,
-                   "per bond: stiffness in N/m for the whole bond (the "
-                   "paper's values); per area: N/m^3",
-                   Patterns::Selection("per bond|per area"));
-    bind_parameter(prm,
-                   "bond normal stiffness",
-                   normal_stiffness,
-                   "Bond normal stiffness (N/m per bond or N/m^3)",
-                   Patterns::Double(0.0, 1e20));
-    bind_parameter(prm,
-                   "bond shear stiffness",
-                   shear_stiffness,
-                   "Bond shear stiffness (N/m per bond or N/m^3)",
-                   Patterns::Double(0.0, 1e20));
-    bind_parameter(prm,
-                   "bond tensile strength",
-                   tensile_strength,
-                   "Bond tensile (normal) strength sigma_c (Pa)",
-                   Patterns::Double(1e-12, 1e15));
-    bind_parameter(prm,
-                   "bond shear strength",
-                   shear_strength,
-                   "Bond shear strength tau_c (Pa)",
-                   Patterns::Double(1e-12, 1e15));
-    bind_parameter(prm,
-                   "strength distribution",
-                   distribution,
-                   "Bond strengths: constant; normal (mean = strength, "
-                   "std = spread x mean, redrawn if <= 0); weibull (scale "
-                   "= strength, modulus = spread). Drawn per bond, one "
-                   "factor for both strengths, from the scene seed",
-                   Patterns::Selection("constant|normal|weibull"));
-    bind_parameter(prm,
-                   "strength spread",
-                   spread,
-                   "normal: coefficient of variation; weibull: modulus",
-                   Patterns::Double(0.0, 1e3));
+    declare_grain_building(prm, *this);
+    declare_bond_stiffness(prm, *this);
+    declare_bond_strength(prm, *this);
     prm.leave_subsection();
   }
 

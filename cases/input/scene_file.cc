@@ -88,102 +88,163 @@ namespace rockfill::cases
     }
   } // namespace
 
+  namespace
+  {
+    /// The text of a scene file (InputError if unreadable or not text).
+    std::string
+    scene_file_text(const std::string &path)
+    {
+      std::ifstream in(path, std::ios::binary);
+      if (!in)
+        throw InputError("scene file '" + path + "' cannot be opened");
+      std::stringstream buffer;
+      buffer << in.rdbuf();
+      const std::string text = buffer.str();
+      if (looks_binary(text))
+        throw InputError("scene file '" + path +
+                         "' is not a text file (it holds control characters)");
+      return text;
+    }
+
+    /// The statement that starts with `raw`: continuation lines joined
+    /// (`line_no` counts them), the comment removed, trimmed.
+    std::string
+    statement_text(std::istream      &lines,
+                   const std::string &raw,
+                   unsigned          &line_no)
+    {
+      // continuation lines: a trailing backslash joins the next line
+      std::string line = raw;
+      while (!trim(line).empty() && trim(line).back() == '\\')
+        {
+          line = trim(line);
+          line.pop_back();
+          std::string next;
+          if (!std::getline(lines, next))
+            break;
+          ++line_no;
+          line += " " + next;
+        }
+      const auto hash = line.find('#');
+      if (hash != std::string::npos)
+        line = line.substr(0, hash);
+      return trim(line);
+    }
+
+    /// The statements of a scene file, one at a time, and their errors.
+    class SceneFileReader
+    {
+    public:
+      explicit SceneFileReader(const std::string &path)
+          : path_(path)
+      {
+      }
+
+      void
+      statement(const std::string &line, const unsigned first_line)
+      {
+        const std::string where    = path_ + ":" + std::to_string(first_line);
+        const auto [keyword, rest] = split_keyword(line);
+        if (keyword == "subsection")
+          open_subsection(rest, where, first_line);
+        else if (keyword == "end")
+          close_subsection(rest, where);
+        else if (keyword == "set")
+          add_assignment(line, rest, where);
+        else
+          errors_.push_back(where +
+                            ": expected 'subsection', 'end' or 'set', "
+                            "found '" +
+                            line + "'");
+      }
+
+      /// The assignments; InputError with every error of the file.
+      std::vector<Assignment>
+      finish()
+      {
+        for (const auto &o : open_)
+          errors_.push_back(path_ + ":" + std::to_string(o.second) +
+                            ": subsection '" + o.first + "' has no 'end'");
+        if (out_.empty() && errors_.empty())
+          errors_.push_back("scene file '" + path_ +
+                            "' sets no parameter (empty or comments only)");
+        if (!errors_.empty())
+          throw InputError(errors_);
+        return out_;
+      }
+
+    private:
+      void
+      open_subsection(const std::string &rest,
+                      const std::string &where,
+                      const unsigned     first_line)
+      {
+        if (rest.empty())
+          errors_.push_back(where + ": 'subsection' needs a name");
+        else
+          open_.emplace_back(normalise(rest), first_line);
+      }
+
+      void
+      close_subsection(const std::string &rest, const std::string &where)
+      {
+        if (!rest.empty())
+          errors_.push_back(where + ": unexpected text after 'end': '" + rest +
+                            "'");
+        if (open_.empty())
+          errors_.push_back(where + ": 'end' without an open subsection");
+        else
+          open_.pop_back();
+      }
+
+      void
+      add_assignment(const std::string &line,
+                     const std::string &rest,
+                     const std::string &where)
+      {
+        const auto eq = rest.find('=');
+        if (eq == std::string::npos)
+          {
+            errors_.push_back(where + ": 'set' needs 'NAME = VALUE', found '" +
+                              line + "'");
+            return;
+          }
+        Assignment a;
+        for (const auto &o : open_)
+          a.subsections.push_back(o.first);
+        a.name   = normalise(rest.substr(0, eq));
+        a.value  = trim(rest.substr(eq + 1));
+        a.origin = where;
+        if (a.name.empty())
+          errors_.push_back(where + ": 'set' without a parameter name");
+        else
+          out_.push_back(a);
+      }
+
+      std::string              path_;
+      std::vector<Assignment>  out_;
+      std::vector<std::string> errors_;
+      /// open subsections and the lines that opened them
+      std::vector<std::pair<std::string, unsigned>> open_;
+    };
+  } // namespace
+
   std::vector<Assignment>
   read_scene_file(const std::string &path)
   {
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-      throw InputError("scene file '" + path + "' cannot be opened");
-    std::stringstream buffer;
-    buffer << in.rdbuf();
-    const std::string text = buffer.str();
-    if (looks_binary(text))
-      throw InputError("scene file '" + path +
-                       "' is not a text file (it holds control characters)");
-
-    std::vector<Assignment>  out;
-    std::vector<std::string> errors;
-    // open subsections and the lines that opened them
-    std::vector<std::pair<std::string, unsigned>> open;
-    std::istringstream                            lines(text);
-    std::string                                   raw;
-    unsigned                                      line_no = 0;
+    std::istringstream lines(scene_file_text(path));
+    SceneFileReader    reader(path);
+    std::string        raw;
+    unsigned           line_no = 0;
     while (std::getline(lines, raw))
       {
         ++line_no;
-        const unsigned first_line = line_no;
-        // continuation lines: a trailing backslash joins the next line
-        std::string line = raw;
-        while (!trim(line).empty() && trim(line).back() == '\\')
-          {
-            line = trim(line);
-            line.pop_back();
-            std::string next;
-            if (!std::getline(lines, next))
-              break;
-            ++line_no;
-            line += " " + next;
-          }
-        const auto hash = line.find('#');
-        if (hash != std::string::npos)
-          line = line.substr(0, hash);
-        line = trim(line);
-        if (line.empty())
-          continue;
-        const std::string where    = path + ":" + std::to_string(first_line);
-        const auto [keyword, rest] = split_keyword(line);
-        if (keyword == "subsection")
-          {
-            if (rest.empty())
-              errors.push_back(where + ": 'subsection' needs a name");
-            else
-              open.emplace_back(normalise(rest), first_line);
-          }
-        else if (keyword == "end")
-          {
-            if (!rest.empty())
-              errors.push_back(where + ": unexpected text after 'end': '" +
-                               rest + "'");
-            if (open.empty())
-              errors.push_back(where + ": 'end' without an open subsection");
-            else
-              open.pop_back();
-          }
-        else if (keyword == "set")
-          {
-            const auto eq = rest.find('=');
-            if (eq == std::string::npos)
-              {
-                errors.push_back(
-                  where + ": 'set' needs 'NAME = VALUE', found '" + line + "'");
-                continue;
-              }
-            Assignment a;
-            for (const auto &o : open)
-              a.subsections.push_back(o.first);
-            a.name   = normalise(rest.substr(0, eq));
-            a.value  = trim(rest.substr(eq + 1));
-            a.origin = where;
-            if (a.name.empty())
-              errors.push_back(where + ": 'set' without a parameter name");
-            else
-              out.push_back(a);
-          }
-        else
-          errors.push_back(where +
-                           ": expected 'subsection', 'end' or 'set', "
-                           "found '" +
-                           line + "'");
+        const unsigned    first_line = line_no;
+        const std::string line       = statement_text(lines, raw, line_no);
+        if (!line.empty())
+          reader.statement(line, first_line);
       }
-    for (const auto &o : open)
-      errors.push_back(path + ":" + std::to_string(o.second) +
-                       ": subsection '" + o.first + "' has no 'end'");
-    if (out.empty() && errors.empty())
-      errors.push_back("scene file '" + path +
-                       "' sets no parameter (empty or comments only)");
-    if (!errors.empty())
-      throw InputError(errors);
-    return out;
+    return reader.finish();
   }
 
   Assignment
