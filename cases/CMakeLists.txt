@@ -77,11 +77,8 @@ add_library(rockfill_cases STATIC
 )
 find_package(CLI11 REQUIRED)
 target_link_libraries(rockfill_cases PUBLIC rockfill_scenes CLI11::CLI11)
-# scenes/scene.cc (CommonParameters, scene/type) names the registered scene
-# types of scenes/registry.cc: the two static libraries need each other, and
-# CMake repeats such a cycle on the link line. (cases_tests linked before
-# only because study.cc, which its study tests use, called the registry too.)
-target_link_libraries(rockfill_scenes PUBLIC rockfill_cases)
+# scenes/registry.cc (the scene types, and `scene/type` that selects one) is
+# here, above every scene library, so that no library needs one after it
 if(ROCKFILL_WITH_COUPLING)
   # only the coupled scene creates FE bodies or initialises MPI/PETSc
   add_library(rockfill_scenes_coupled STATIC
