@@ -3,6 +3,8 @@
 // read and checked with one line per problem.
 #include <cases/study/study_steps.h>
 
+#include <deal.II/base/utilities.h>
+
 #include <cases/input/input_error.h>
 #include <cases/input/scene_file.h>
 #include <cases/scenes/registry.h>
@@ -42,19 +44,14 @@ namespace rockfill::cases::study
       return o;
     }
 
+    /// the non-empty items of a comma-separated list, trimmed
     std::vector<std::string>
     split_list(const std::string &text)
     {
       std::vector<std::string> out;
-      std::stringstream        s(text);
-      std::string              item;
-      while (std::getline(s, item, ','))
-        {
-          const auto b = item.find_first_not_of(" \t");
-          if (b == std::string::npos)
-            continue;
-          out.push_back(item.substr(b, item.find_last_not_of(" \t") - b + 1));
-        }
+      for (auto &item : dealii::Utilities::split_string_list(text, ','))
+        if (!item.empty())
+          out.push_back(std::move(item));
       return out;
     }
 
