@@ -366,6 +366,27 @@ namespace rockfill::cases
                      s.note.c_str());
     }
 
+    /// cycle_to_stress() with the preparation's stress, servo and criteria
+    PipelineStage
+    cycle_at_preparation_stress(dem::Simulation<2>       &sim,
+                                const std::string        &name,
+                                const SpecimenParameters &p,
+                                const StageControl       &control)
+    {
+      const SpecimenParameters::Preparation &q = p.prep;
+      return cycle_to_stress(sim,
+                             name,
+                             q.stress,
+                             q.both_platens,
+                             q.servo_gain,
+                             q.platen_speed,
+                             q.servo_response,
+                             q.stress_tolerance,
+                             q.ratio_tolerance,
+                             q.max_duration,
+                             control);
+    }
+
     /// Diameters from the grain-size distribution, largest first.
     std::vector<double>
     draw_diameters(const SpecimenParameters &p, std::mt19937_64 &rng)
@@ -514,17 +535,8 @@ namespace rockfill::cases
           const double y = y_max + 0.01 * p.d_min;
           top.a.y() = top.b.y() = y;
         }
-      stages.push_back(cycle_to_stress(exo,
-                                       "cycle exo-disks at preparation stress",
-                                       p.prep.stress,
-                                       p.prep.both_platens,
-                                       p.prep.servo_gain,
-                                       p.prep.platen_speed,
-                                       p.prep.servo_response,
-                                       p.prep.stress_tolerance,
-                                       p.prep.ratio_tolerance,
-                                       p.prep.max_duration,
-                                       control));
+      stages.push_back(cycle_at_preparation_stress(
+        exo, "cycle exo-disks at preparation stress", p, control));
       report(stages.back(), control.progress);
     }
 
@@ -738,17 +750,8 @@ namespace rockfill::cases
     std::vector<PipelineStage> stages;
     // --- 5. cycling to equilibrium at the preparation stress
     // -------------------
-    stages.push_back(cycle_to_stress(sim,
-                                     "cycle grains at preparation stress",
-                                     p.prep.stress,
-                                     p.prep.both_platens,
-                                     p.prep.servo_gain,
-                                     p.prep.platen_speed,
-                                     p.prep.servo_response,
-                                     p.prep.stress_tolerance,
-                                     p.prep.ratio_tolerance,
-                                     p.prep.max_duration,
-                                     control));
+    stages.push_back(cycle_at_preparation_stress(
+      sim, "cycle grains at preparation stress", p, control));
     report(stages.back(), control.progress);
     sp.bonds_broken_in_preparation = sim.bonds()->n_broken();
     return stages.back();
