@@ -12,6 +12,7 @@ add_library(rockfill_dem STATIC
   builders/grain_builder.cc
   builders/packing.cc
   io/checkpoint.cc
+  io/text_input.cc
   io/vtk_writer.cc
   model/bond_set.cc
   model/clump.cc
