@@ -6,6 +6,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -21,9 +22,17 @@ namespace
 
   struct BadInput
   {
-    std::string command, file, extra, expected;
+    std::string command, file, extra, expected, index;
     unsigned    line_no = 0;
   };
+
+  bool
+  is_index(const std::filesystem::path &p)
+  {
+    const auto name = p.filename().string();
+    return name == "expected.txt" ||
+           (name.rfind("expected_", 0) == 0 && p.extension() == ".txt");
+  }
 
   std::string
   trim(const std::string &s)
@@ -34,20 +43,21 @@ namespace
     return s.substr(b, s.find_last_not_of(" \t") - b + 1);
   }
 
-  /// expected.txt: "command | file [extra arguments] | expected text"
-  std::vector<BadInput>
-  read_index()
+  /// One index file: "command | file [extra arguments] | expected text"
+  void
+  read_index_file(const std::filesystem::path &index,
+                  std::vector<BadInput>       &cases)
   {
-    std::ifstream         in(corpus + "/expected.txt");
-    std::vector<BadInput> cases;
-    std::string           line;
-    unsigned              n = 0;
+    std::ifstream in(index);
+    std::string   line;
+    unsigned      n = 0;
     while (std::getline(in, line))
       {
         ++n;
         if (trim(line).empty() || trim(line)[0] == '#')
           continue;
         const auto a = line.find(" | "), b = line.find(" | ", a + 3);
+        INFO(index.filename().string() << ":" << n);
         REQUIRE(a != std::string::npos);
         REQUIRE(b != std::string::npos);
         BadInput c;
@@ -57,9 +67,25 @@ namespace
         c.file            = target.substr(0, sp);
         c.extra    = sp == std::string::npos ? "" : target.substr(sp + 1);
         c.expected = trim(line.substr(b + 3));
+        c.index    = index.filename().string();
         c.line_no  = n;
         cases.push_back(c);
       }
+  }
+
+  /// every index of the corpus: expected.txt and expected_*.txt (one per
+  /// class of bad input)
+  std::vector<BadInput>
+  read_index()
+  {
+    std::vector<BadInput> cases;
+    std::vector<std::filesystem::path> indices;
+    for (const auto &e : std::filesystem::directory_iterator(corpus))
+      if (is_index(e.path()))
+        indices.push_back(e.path());
+    std::sort(indices.begin(), indices.end());
+    for (const auto &index : indices)
+      read_index_file(index, cases);
     return cases;
   }
 } // namespace
@@ -79,7 +105,7 @@ TEST_CASE("bad-input corpus: each file gives exit status 2, its message and "
       const auto args = c.command + " '" + corpus + "/" + c.file + "' " +
                         c.extra + " --output out";
       const auto r = run_rockfill(args, dir);
-      INFO("expected.txt:" << c.line_no << ": rockfill " << args
+      INFO(c.index << ":" << c.line_no << ": rockfill " << args
                            << "\nexit status " << r.status << "\nstderr:\n"
                            << r.err);
       CHECK(r.status == 2);
@@ -101,7 +127,7 @@ TEST_CASE("bad-input corpus: each file gives exit status 2, its message and "
     }
   // every file of the corpus is a listed case
   for (const auto &e : std::filesystem::directory_iterator(corpus))
-    if (e.path().filename() != "expected.txt")
+    if (!is_index(e.path()))
       {
         INFO("not in expected.txt: " << e.path().filename());
         CHECK(listed.count(e.path().filename().string()) == 1);
