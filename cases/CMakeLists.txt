@@ -19,6 +19,7 @@ add_library(rockfill_cases_core STATIC
   input/grain_parameters.cc
   input/scene_file.cc
   io/csv.cc
+  io/external_program.cc
   io/output_folder.cc
   io/plot.cc
   io/progress.cc

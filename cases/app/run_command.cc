@@ -3,6 +3,7 @@
 #include <cases/app/loaded_scene.h>
 #include <cases/app/run_execution.h>
 #include <cases/input/input_error.h>
+#include <cases/io/output_folder.h>
 #include <cases/scenes/registry.h>
 
 #include <cstdlib>
@@ -59,6 +60,20 @@ namespace rockfill::cases
       if (info.mpi_worker)
         info.progress = false;
       return info;
+    }
+
+    /// scene/name (or, if it is empty, the scene file's name when it
+    /// names the folder results/<name>) is one safe folder name: no
+    /// input text makes a run write outside results/.
+    void
+    check_scene_name(const RunOptions &o, const LoadedScene &s)
+    {
+      if (!s.common.name.empty())
+        require_folder_name(s.common.name, "parameter 'scene/name'");
+      else if (o.output.empty() && s.common.directory.empty())
+        require_folder_name(std::filesystem::path(o.scene).stem().string(),
+                            "scene file '" + o.scene +
+                              "': its name (scene/name is empty)");
     }
 
     /// summary.json as the run starts.
@@ -123,7 +138,11 @@ namespace rockfill::cases
     check_checkpoint_option(o, s);
     std::string     out_dir;
     const SceneInfo info = scene_info(o, s, out_dir);
-    s.scene->parse_parameters(s.prm);
+    // the name's problem is reported with those of the other parameters
+    ErrorList errors;
+    errors.collect([&] { check_scene_name(o, s); });
+    errors.collect([&] { s.scene->parse_parameters(s.prm); });
+    errors.throw_if_any();
     s.scene->prepare(info);
     const double prepare_s =
       std::chrono::duration<double>(Clock::now() - t0).count();

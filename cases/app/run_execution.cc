@@ -26,6 +26,48 @@ namespace rockfill::cases
                    [&](std::ostream &out) { out << summary.dump(2) << "\n"; });
     }
 
+    /// The last summary.json. If it cannot be written (a full disk), the
+    /// run fails and says so in a smaller one; if that fails too, no
+    /// summary.json stays that would call the run still running.
+    void
+    finish_summary(OutputFolder &folder,
+                   Json         &summary,
+                   int          &status,
+                   std::string  &reason)
+    {
+      try
+        {
+          write_summary(folder, summary);
+          return;
+        }
+      catch (const std::exception &e)
+        {
+          if (status == 0)
+            status = 1;
+          reason = std::string("error: ") + e.what() +
+                   (reason.empty() ? "" : " (after: " + reason + ")");
+        }
+      const Json failed = {{"program", summary.value("program", "rockfill")},
+                           {"status", "failed"},
+                           {"reason", reason},
+                           {"scene", summary.value("scene", Json::object())}};
+      for (int attempt = 0; attempt < 2; ++attempt)
+        try
+          {
+            write_summary(folder, failed);
+            return;
+          }
+        catch (const std::exception &)
+          {
+            // the old summary's space may be what the new one needs
+            std::error_code ec;
+            std::filesystem::remove(folder.file("summary.json"), ec);
+          }
+      std::cerr << "rockfill: error: summary.json could not be written "
+                   "(status failed: "
+                << reason << "); the folder holds no summary.json\n";
+    }
+
     /// threads, peak memory, whether MPI and PETSc were started, the build
     void
     record_resources(JsonNode res)
@@ -154,9 +196,13 @@ namespace rockfill::cases
     t.set("prepare", prepare_s);
     t.set("total", std::chrono::duration<double>(Clock::now() - t0).count());
     record_resources(root["resources"]);
-    write_summary(folder, summary);
+    finish_summary(folder, summary, status, reason);
+    // no temporaries stay behind a failed write (a checkpoint's included)
+    folder.remove_temporaries();
     if (!info.mpi_worker)
       report(status, reason, folder, ckpt, resume_command);
+    if (status == 1)
+      std::cerr << "rockfill: error: the run failed: " << reason << "\n";
     return status;
   }
 } // namespace rockfill::cases

@@ -109,23 +109,65 @@ namespace rockfill::cases
       return;
     const std::string final_path = file(name);
     const std::string tmp_path   = final_path + ".tmp";
-    {
-      std::ofstream out(tmp_path);
-      if (!out)
-        throw std::runtime_error("cannot write '" + tmp_path + "'");
-      writer(out);
-      out.flush();
-      if (!out)
-        throw std::runtime_error("error while writing '" + tmp_path + "'");
-    }
+    // a temporary that is not complete is removed: a failed write (full
+    // disk, file-size limit) leaves neither it nor a file that looks whole
+    std::error_code ec;
+    try
+      {
+        std::ofstream out(tmp_path, std::ios::binary);
+        if (!out)
+          throw std::runtime_error("cannot write '" + tmp_path + "'");
+        writer(out);
+        out.close(); // the last buffer reaches the disk here
+        if (!out)
+          throw std::runtime_error("error while writing '" + tmp_path +
+                                   "' (disk full or file too large?)");
+      }
+    catch (...)
+      {
+        std::filesystem::remove(tmp_path, ec);
+        throw;
+      }
     if (before_rename)
       before_rename(name); // a test's stop point (cases/run/run_hooks.h)
-    std::error_code ec;
     std::filesystem::rename(tmp_path, final_path, ec);
     if (ec)
-      throw std::runtime_error("cannot rename '" + tmp_path +
-                               "': " + ec.message());
+      {
+        const std::string reason = ec.message();
+        std::filesystem::remove(tmp_path, ec);
+        throw std::runtime_error("cannot rename '" + tmp_path + "': " + reason);
+      }
     add_written(name);
+  }
+
+  void
+  OutputFolder::remove_temporaries()
+  {
+    namespace fs = std::filesystem;
+    if (!enabled_)
+      return;
+    std::error_code ec;
+    for (const auto &e : fs::directory_iterator(path_, ec))
+      if (e.is_regular_file(ec) && e.path().extension() == ".tmp")
+        fs::remove(e.path(), ec);
+  }
+
+  void
+  require_folder_name(const std::string &name, const std::string &what)
+  {
+    bool ok = !name.empty() && name.size() <= 100 && name.front() != '.';
+    for (const char c : name)
+      ok = ok && ((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') ||
+                  (c >= '0' && c <= '9') || c == '-' || c == '_' || c == '.');
+    if (ok)
+      return;
+    std::string shown; // the value on one line, whatever it holds
+    for (const char c : name)
+      shown += static_cast<unsigned char>(c) < 0x20 ? '?' : c;
+    throw InputError(what + " = '" + shown +
+                     "' cannot name the output folder results/<name>: "
+                     "allowed are 1 to 100 ASCII letters, digits, '-', '_' "
+                     "and '.', not starting with '.'");
   }
 
   void

@@ -28,6 +28,13 @@ namespace rockfill::cases
       return path_;
     }
 
+    /// false for an MPI worker rank's folder, which writes nothing
+    bool
+    enabled() const
+    {
+      return enabled_;
+    }
+
     /**
      * @brief Refuses (InputError) a folder that holds another run's
      * results: a summary.json of another scene (name or type), or files
@@ -44,6 +51,11 @@ namespace rockfill::cases
     /// new run's folder never mixes with an old one's. Other files stay.
     void
     clear_earlier_results();
+
+    /// Removes every NAME.tmp in the folder: a failed run leaves no
+    /// temporaries (of its own or of another writer, e.g. a checkpoint).
+    void
+    remove_temporaries();
 
     /// Full path of a file in the folder.
     std::string
@@ -75,6 +87,16 @@ namespace rockfill::cases
     bool                     enabled_;
     std::vector<std::string> written_;
   };
+
+  /**
+   * @brief Refuses (InputError naming `what`, e.g. "parameter
+   * 'scene/name'") a name that is to become the folder results/NAME but
+   * could leave results/ or hide there: only ASCII letters, digits, '-',
+   * '_' and '.', not starting with '.' (so no '/', no "..", no absolute
+   * path), 1 to 100 characters.
+   */
+  void
+  require_folder_name(const std::string &name, const std::string &what);
 
   /**
    * @brief A ParaView time series NAME.pvd of files NAME_0000.vtu, ...;

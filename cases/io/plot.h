@@ -27,10 +27,22 @@ namespace rockfill::cases
   };
 
   /**
+   * @brief `text` as a single-quoted gnuplot string: ' doubled, control
+   * characters (a newline would end the command) made blanks. gnuplot
+   * expands neither backticks nor escapes in such a string, so text from
+   * an input file is only ever data. Never put such text into a
+   * double-quoted gnuplot string.
+   */
+  std::string
+  gnuplot_string(const std::string &text);
+
+  /**
    * @brief Writes SPEC.png (and the gnuplot script beside it, so that a
    * user can restyle the plot) into the folder. Returns false, with the
-   * reason in `message`, if gnuplot is not installed or fails; a run
-   * does not fail for a missing plot.
+   * reason in `message`, if gnuplot is not installed or fails (exit
+   * status not 0, or a PNG without its IEND chunk: then no PNG is left);
+   * a run does not fail for a missing plot. gnuplot runs without a shell,
+   * in the folder.
    */
   bool
   make_plot(OutputFolder &folder, const PlotSpec &spec, std::string &message);

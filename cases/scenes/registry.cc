@@ -109,8 +109,9 @@ namespace rockfill::cases
       prm,
       "name",
       name,
-      "Name of the run; the default output folder is results/<name>. "
-      "Empty = the scene file's name",
+      "Name of the run; the default output folder is results/<name>: "
+      "1 to 100 ASCII letters, digits, '-', '_' and '.', not starting "
+      "with '.'. Empty = the scene file's name",
       Patterns::Anything());
     bind_parameter(
       prm,

@@ -40,9 +40,15 @@ namespace rockfill::cases
     std::string
     output_directory(const StudyOptions &o, const Study &st)
     {
-      return !o.output.empty()  ? o.output :
-             !st.output.empty() ? st.output :
-                                  (fs::path("results") / st.name).string();
+      if (!o.output.empty())
+        return o.output;
+      if (!st.output.empty())
+        return st.output;
+      // no text of the study file makes it write outside results/
+      require_folder_name(st.name,
+                          "parameter 'study/name' (default: the study "
+                          "file's name)");
+      return (fs::path("results") / st.name).string();
     }
 
     std::unique_ptr<OutputFolder>

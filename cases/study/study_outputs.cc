@@ -232,20 +232,25 @@ namespace rockfill::cases::study
     {
       const auto        &t = p.time, &e = p.error;
       std::ostringstream g;
+      // names come from the study file: data in single-quoted strings
+      // (gnuplot_string), never in double quotes, where backticks run
       g << "set grid\nset logscale xy\nset key outside right top\n"
-        << "set title 'Study " << st.name << ": error (" << st.measure
-        << ") against wall-clock" << (timed ? "" : " (untimed: parallel runs)")
-        << "'\n"
-        << "set xlabel 'wall-clock (s)'\nset ylabel 'error against reference ("
-        << st.measure << ")'\n";
+        << "set title "
+        << gnuplot_string("Study " + st.name + ": error (" + st.measure +
+                          ") against wall-clock" +
+                          (timed ? "" : " (untimed: parallel runs)"))
+        << "\nset xlabel 'wall-clock (s)'\nset ylabel "
+        << gnuplot_string("error against reference (" + st.measure + ")")
+        << "\n";
       if (std::isfinite(t[st.ref_index]))
         g << "set arrow from " << t[st.ref_index] << ", graph 0 to "
           << t[st.ref_index] << ", graph 1 nohead dt 2 lc rgb 'gray40'\n"
-          << "set label 'reference " << st.reference << " (error 0)' at "
-          << t[st.ref_index] << ", graph 0.95 right offset -0.5,0\n";
+          << "set label "
+          << gnuplot_string("reference " + st.reference + " (error 0)")
+          << " at " << t[st.ref_index] << ", graph 0.95 right offset -0.5,0\n";
       for (std::size_t k = 0; k < t.size(); ++k)
         if (std::isfinite(t[k]) && std::isfinite(e[k]) && e[k] > 0)
-          g << "set label " << Json(st.variants[k].name).dump() << " at "
+          g << "set label " << gnuplot_string(st.variants[k].name) << " at "
             << t[k] << "," << e[k] << " offset 0.7,0.5 font ',9'\n";
       g << "plot 'study_plot.csv' every ::1 using 1:2 with points pt 7 ps 1.3 "
            "lc rgb 'gray50' title 'variants', \\\n"
