@@ -12,6 +12,8 @@ add_library(rockfill_dem STATIC
   builders/grain_builder.cc
   builders/packing.cc
   io/checkpoint.cc
+  io/checkpoint_frame.cc
+  io/model_check.cc
   io/text_input.cc
   io/vtk_writer.cc
   model/bond_set.cc

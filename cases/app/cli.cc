@@ -7,6 +7,7 @@
 #include <cases/input/input_error.h>
 
 #include <dem/core/parallel.h>
+#include <dem/io/text_input.h>
 
 #include <CLI/CLI.hpp>
 
@@ -50,9 +51,9 @@ namespace rockfill::cases
     {
       s->add_option("--checkpoint-every",
                     c.checkpoint_every,
-                    "Also write DIR/checkpoint.ckpt every SECONDS of wall "
-                    "clock (scenes with checkpoints); SIGINT/SIGTERM write "
-                    "one anyway")
+                    "Also write DIR/checkpoint.ckpt every SECONDS (>= 1) of "
+                    "wall clock (scenes with checkpoints); SIGINT/SIGTERM "
+                    "write one anyway")
         ->type_name("SECONDS");
       s->add_option("--threads",
                     c.threads,
@@ -227,16 +228,20 @@ namespace rockfill::cases
       return u.str();
     }
 
-    /// A number of seconds > 0, or an error line.
+    /// The least --checkpoint-every: a checkpoint costs a copy of the whole
+    /// model, so a tiny interval would write one at every step.
+    constexpr double min_checkpoint_every_s = 1.0;
+
+    /// A finite number of seconds >= min_checkpoint_every_s, or an error
+    /// line.
     double
     seconds_option(const std::string &v, ErrorList &errors)
     {
-      char        *end = nullptr;
-      const double x   = std::strtod(v.c_str(), &end);
-      if (v.empty() || *end != '\0' || !(x > 0.0) || !std::isfinite(x))
+      const auto x = dem::parse_finite(v);
+      if (!x || !(*x >= min_checkpoint_every_s))
         errors.add("--checkpoint-every = '" + v +
-                   "': allowed: a number of wall-clock seconds > 0");
-      return x;
+                   "': allowed: a finite number of wall-clock seconds >= 1");
+      return x.value_or(0.0);
     }
 
     /// A whole number in [lo, hi], or an error line.

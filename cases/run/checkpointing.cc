@@ -6,6 +6,8 @@
 #include <cases/run/stop_signals.h>
 
 #include <dem/io/checkpoint.h>
+#include <dem/io/checkpoint_frame.h>
+#include <dem/io/text_input.h>
 
 #include <boost/archive/archive_exception.hpp>
 #include <boost/archive/binary_iarchive.hpp>
@@ -16,11 +18,13 @@
 #include <boost/serialization/vector.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <csignal>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <new>
 #include <sstream>
 #include <stdexcept>
@@ -53,8 +57,105 @@ namespace rockfill::cases
   namespace
   {
     const std::string magic = "rockfill-run-checkpoint";
-    /// 2: summary.json as CBOR (nlohmann-json), the DEM layout 2
-    constexpr unsigned version = 2;
+    /// 2: summary.json as CBOR (nlohmann-json), the DEM layout 2;
+    /// 3: a frame with length and CRC-32, the DEM layout 3
+    constexpr unsigned version = 3;
+
+    /// The whole file, if it is a regular one (a FIFO would block).
+    std::string
+    slurp(const std::string &path)
+    {
+      try
+        {
+          dem::require_regular_file(path, "checkpoint");
+        }
+      catch (const dem::InputFileError &e)
+        {
+          throw InputError(std::string(e.what()) +
+                           " (a run writes it when stopped by SIGINT/SIGTERM "
+                           "or with --checkpoint-every)");
+        }
+      std::ifstream in(path, std::ios::binary);
+      std::string   text{std::istreambuf_iterator<char>(in), {}};
+      if (!in.good() && !in.eof())
+        throw InputError("checkpoint '" + path + "' cannot be read");
+      return text;
+    }
+
+    /// The parts of a checked frame's content (Boost archive).
+    void
+    decode(const std::string_view content,
+           RunRecord             &record,
+           Json                  &summary,
+           StageCursor           &cursor,
+           std::string           &scene_state)
+    {
+      try
+        {
+          std::istringstream              in{std::string(content)};
+          boost::archive::binary_iarchive ar(in);
+          std::vector<std::uint8_t>       bytes;
+          ar >> record >> bytes >> cursor >> scene_state;
+          summary = from_bytes(bytes);
+        }
+      catch (const boost::archive::archive_exception &e)
+        {
+          throw dem::CheckpointError(std::string("is damaged: ") + e.what());
+        }
+      catch (const std::bad_alloc &)
+        {
+          throw dem::CheckpointError("is damaged: a count in it is impossible");
+        }
+      catch (const std::exception &e) // length_error, the CBOR parser
+        {
+          throw dem::CheckpointError(std::string("is damaged: ") + e.what());
+        }
+    }
+
+    /// The decoded parts as a whole: what the resumed run relies on.
+    void
+    check_parts(const RunRecord   &record,
+                const Json        &summary,
+                const StageCursor &cursor,
+                const std::string &scene_state)
+    {
+      if (record.scene_type.empty() || !std::isfinite(record.every_s) ||
+          record.every_s < 0)
+        throw dem::CheckpointError("is impossible: its run record has no "
+                                   "scene type or a bad checkpoint interval");
+      if (!summary.is_object())
+        throw dem::CheckpointError("is impossible: its summary is no object");
+      if (scene_state.empty())
+        throw dem::CheckpointError("is impossible: it has no scene state");
+      for (const char f : cursor.flags)
+        if (f != 0 && f != 1)
+          throw dem::CheckpointError("is impossible: a control flag of its "
+                                     "stage is neither 0 nor 1");
+      if (!cursor.in_stage)
+        {
+          if (!cursor.sim.empty() || !cursor.flags.empty())
+            throw dem::CheckpointError(
+              "is impossible: a stage model outside a stage");
+          return;
+        }
+      if (cursor.name.empty() || !std::isfinite(cursor.start_time))
+        throw dem::CheckpointError("is impossible: its stage has no name or "
+                                   "start time");
+      // the stage's model, decoded and checked now, before anything of the
+      // run is touched (enter_stage() decodes it again into the live model)
+      dem::Simulation<2> sim;
+      std::istringstream in(cursor.sim);
+      try
+        {
+          dem::load_checkpoint(in, sim);
+        }
+      catch (const dem::CheckpointError &e)
+        {
+          throw dem::CheckpointError("holds a stage model that cannot be "
+                                     "restored: " +
+                                     std::string(e.what()));
+        }
+    }
   } // namespace
 
   Checkpointing::Checkpointing(std::string path,
@@ -184,12 +285,13 @@ namespace rockfill::cases
       std::ofstream out(tmp, std::ios::binary);
       if (!out)
         throw std::runtime_error("cannot write the checkpoint '" + tmp + "'");
-      out << magic << ' ' << version << '\n';
+      std::ostringstream content;
       {
-        boost::archive::binary_oarchive ar(out);
+        boost::archive::binary_oarchive ar(content);
         const std::vector<std::uint8_t> bytes = to_bytes(summary_);
         ar << record_ << bytes << cursor << scene_state;
       }
+      dem::write_framed(out, magic, version, content.str());
       out.flush();
       if (!out)
         throw std::runtime_error("error while writing the checkpoint '" + tmp +
@@ -212,41 +314,19 @@ namespace rockfill::cases
                       StageCursor       &cursor,
                       std::string       &scene_state)
   {
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-      throw InputError(
-        "checkpoint '" + path +
-        "' cannot be opened (a run writes it "
-        "when stopped by SIGINT/SIGTERM or with --checkpoint-every)");
-    std::string head(magic.size(), '\0');
-    in.read(head.data(), head.size());
-    unsigned v = 0;
-    if (!in || head != magic)
-      throw InputError("'" + path + "' is not a rockfill run checkpoint");
-    if (!(in >> v) || in.get() != '\n' || v != version)
-      throw InputError("checkpoint '" + path + "' has layout version " +
-                       std::to_string(v) + "; this program reads version " +
-                       std::to_string(version));
+    const std::string framed = slurp(path);
     try
       {
-        boost::archive::binary_iarchive ar(in);
-        std::vector<std::uint8_t>       bytes;
-        ar >> record >> bytes >> cursor >> scene_state;
-        summary = from_bytes(bytes);
+        decode(dem::read_framed(framed, magic, version, "run checkpoint"),
+               record,
+               summary,
+               cursor,
+               scene_state);
+        check_parts(record, summary, cursor, scene_state);
       }
-    catch (const boost::archive::archive_exception &e)
+    catch (const dem::CheckpointError &e)
       {
-        throw InputError("checkpoint '" + path + "' is damaged: " + e.what());
-      }
-    catch (const std::bad_alloc &)
-      {
-        throw InputError("checkpoint '" + path +
-                         "' is damaged: a count in it is "
-                         "impossible");
-      }
-    catch (const std::runtime_error &e)
-      {
-        throw InputError("checkpoint '" + path + "': " + e.what());
+        throw InputError("checkpoint '" + path + "' " + e.what());
       }
   }
 } // namespace rockfill::cases

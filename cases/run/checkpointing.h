@@ -56,9 +56,11 @@ namespace rockfill::cases
    * thrown at once (scenes without). Every `every_s` wall-clock seconds a
    * checkpoint is written too. Files go to PATH.tmp and are renamed.
    *
-   * File: a text line "rockfill-run-checkpoint VERSION", then one Boost
-   * binary archive of the RunRecord, the summary.json tree, the stage
-   * cursor and the scene's own state (scene_state()).
+   * File: a text line "rockfill-run-checkpoint VERSION length=N
+   * crc32=X", then N bytes: one Boost binary archive of the RunRecord, the
+   * summary.json tree, the stage cursor and the scene's own state
+   * (scene_state()). The length and CRC-32 are checked before the archive
+   * is decoded (dem/io/checkpoint_frame.h).
    *
    * `hooks` (empty in production) are called at every poll: the tests'
    * stop points (cases/run/run_hooks.h).
@@ -99,7 +101,11 @@ namespace rockfill::cases
     /**
      * @brief Reads a checkpoint file: the RunRecord and summary tree are
      * returned, the cursor and scene state kept for the resumed scene.
-     * Throws InputError for a missing, foreign or damaged file.
+     * Throws InputError naming the file for a missing file, one that is
+     * not a regular file (a FIFO), a foreign one, another layout version,
+     * a wrong length or CRC-32, an archive that does not decode, or parts
+     * that are impossible (the stage's model is decoded and checked as a
+     * whole, dem::check_model()). Nothing is restored before all passed.
      */
     static void
     read(const std::string &path,

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <dem/builders/fragments.h>
+#include <dem/io/checkpoint_frame.h>
 #include <dem/solver/simulation.h>
 
 #include <boost/serialization/string.hpp>
@@ -31,8 +32,9 @@ namespace boost::serialization
 namespace rockfill::dem
 {
   /**
-   * @brief Writes the complete state of `sim` to `out` (a Boost binary
-   * archive: exact doubles, not portable between machines).
+   * @brief Writes the complete state of `sim` to `out`: a text line
+   * "rockfill-dem-checkpoint VERSION length=N crc32=X", then a Boost binary
+   * archive (exact doubles, not portable between machines).
    *
    * Hooks (std::function) are not part of it: whoever registered them
    * registers them again after load_checkpoint(). The format has a
@@ -42,7 +44,10 @@ namespace rockfill::dem
   save_checkpoint(std::ostream &out, const Simulation<2> &sim);
 
   /// Restores a state written by save_checkpoint() into `sim` (its hooks
-  /// are kept); throws std::runtime_error for a damaged or foreign file.
+  /// are kept). The frame (length, CRC-32) is checked before the archive is
+  /// decoded and the decoded model as a whole (check_model()) before `sim`
+  /// is touched: a damaged, foreign or impossible state throws
+  /// CheckpointError (a std::runtime_error) and leaves `sim` as it was.
   void
   load_checkpoint(std::istream &in, Simulation<2> &sim);
 

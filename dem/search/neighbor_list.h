@@ -88,6 +88,17 @@ namespace rockfill::dem
     {
       return x_at_build_;
     }
+    /// The wall end points a and b of the last build (one per wall), m.
+    const std::vector<Vec<dim>> &
+    wall_a_at_build() const
+    {
+      return wall_a_at_build_;
+    }
+    const std::vector<Vec<dim>> &
+    wall_b_at_build() const
+    {
+      return wall_b_at_build_;
+    }
 
     // compressed rows: pairs of member i are row_begin[i] .. row_begin[i+1]-1
     std::vector<unsigned>  row_begin;

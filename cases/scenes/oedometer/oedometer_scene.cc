@@ -5,6 +5,7 @@
 #include <cases/run/checkpointing.h>
 
 #include <dem/io/checkpoint.h>
+#include <dem/io/model_check.h>
 #include <dem/io/vtk_writer.h>
 
 #include <boost/archive/binary_iarchive.hpp>
@@ -185,13 +186,27 @@ namespace rockfill::cases
         return;
       }
     at_.resumed = true;
-    std::istringstream              in(ckpt->scene_state());
-    boost::archive::binary_iarchive ar(in);
-    serialize_state(ar, ctx);
-    std::string        c;
-    ar                &c;
-    std::istringstream cell(c);
-    cell_->load(cell, at_.phase == 1);
+    try
+      {
+        std::istringstream              in(ckpt->scene_state());
+        boost::archive::binary_iarchive ar(in);
+        serialize_state(ar, ctx);
+        std::string        c;
+        ar                &c;
+        std::istringstream cell(c);
+        cell_->load(cell, at_.phase == 1);
+        // the model between two stages comes from the scene state (a
+        // stage's own model is checked by Checkpointing::read())
+        dem::check_model(specimen_.sim);
+      }
+    catch (const std::exception &e)
+      {
+        // the file's CRC-32 was right: written so by a program that
+        // differs from this one, or made by hand
+        throw std::runtime_error(
+          "checkpoint '" + ckpt->path() +
+          "': its scene state cannot be restored: " + e.what());
+      }
     ckpt->scene_restored();
     if (fragments_)
       track_fragments();

@@ -228,7 +228,8 @@ TEST_CASE("resume: after SIGKILL the periodic checkpoint resumes to the "
   REQUIRE(run_rockfill(small_oedometer("ref"), dir).status == 0);
   const auto ref = result_files(dir / "ref");
 
-  // a checkpoint every 0.2 s of wall clock; killed after the first one
+  // a checkpoint every 1 s of wall clock (the least allowed); killed
+  // after the first one
   std::fflush(stdout);
   std::fflush(stderr);
   const pid_t pid = fork();
@@ -236,7 +237,7 @@ TEST_CASE("resume: after SIGKILL the periodic checkpoint resumes to the "
     {
       const std::string cmd =
         "cd '" + dir.path() + "' && exec '" ROCKFILL_EXECUTABLE "' " +
-        small_oedometer("killed") + " --checkpoint-every 0.2 > /dev/null 2>&1";
+        small_oedometer("killed") + " --checkpoint-every 1 > /dev/null 2>&1";
       execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char *>(nullptr));
       _exit(127);
     }
@@ -426,8 +427,8 @@ TEST_CASE("resume: bad uses are refused with exit status 2",
         std::string("run box.prm --output out --checkpoint-every ") + v, dir);
       CHECK(r.status == 2);
       CHECK(r.err.find("--checkpoint-every = '" + std::string(v) +
-                       "': allowed: a number of wall-clock seconds > 0") !=
-            std::string::npos);
+                       "': allowed: a finite number of wall-clock seconds "
+                       ">= 1") != std::string::npos);
     }
   // resume: no folder, no checkpoint, a damaged or foreign checkpoint
   r = run_rockfill("resume nowhere", dir);
@@ -444,7 +445,7 @@ TEST_CASE("resume: bad uses are refused with exit status 2",
   CHECK(r.err.find("is not a rockfill run checkpoint") != std::string::npos);
   fs::create_directory(dir / "cut");
   dir.write("cut/checkpoint.ckpt",
-            std::string("rockfill-run-checkpoint 2\n") +
+            std::string("rockfill-run-checkpoint 3\n") +
               std::string("\x16\0\0\0\0\0\0\0serial", 14));
   r = run_rockfill("resume cut", dir);
   CHECK(r.status == 2);

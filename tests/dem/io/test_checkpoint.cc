@@ -1,7 +1,9 @@
 // Checkpoints: a model saved mid-run and restored into a fresh Simulation
 // continues bit for bit like the uninterrupted one (positions, velocities,
 // wall servo, contact shear history across neighbour-list rebuilds, bond
-// loads and breakage); a damaged or foreign checkpoint is refused.
+// loads and breakage); a damaged or foreign checkpoint is refused (a byte
+// flipped anywhere, a wrong length, another version) and so is an
+// impossible model in an intact frame.
 #include <dem/builders/grain_builder.h>
 #include <dem/builders/packing.h>
 #include <dem/io/checkpoint.h>
@@ -10,6 +12,7 @@
 
 #include <tests/dem/servo_box.h>
 
+#include <cmath>
 #include <sstream>
 
 using namespace rockfill::dem;
@@ -123,4 +126,95 @@ TEST_CASE("checkpoint: damaged and foreign files are refused", "[checkpoint]")
   CHECK_THROWS_AS(load_checkpoint(truncated, into), std::runtime_error);
   std::stringstream foreign("this is not a checkpoint at all, just text");
   CHECK_THROWS_AS(load_checkpoint(foreign, into), std::runtime_error);
+}
+
+TEST_CASE("checkpoint: a flipped byte anywhere, a wrong length or a foreign "
+          "frame is refused before decoding, the model left as it was",
+          "[checkpoint]")
+{
+  Simulation<2> sim = make_model();
+  for (int k = 0; k < 50; ++k)
+    sim.step();
+  std::stringstream good;
+  save_checkpoint(good, sim);
+  const std::string bytes = good.str();
+  REQUIRE(bytes.rfind("rockfill-dem-checkpoint 3 length=", 0) == 0);
+
+  Simulation<2>       into      = make_model();
+  const unsigned long steps     = into.n_steps();
+  const auto          positions = into.particles.x;
+  const auto          refused   = [&](const std::string &b) {
+    std::stringstream in(b);
+    CHECK_THROWS_AS(load_checkpoint(in, into), CheckpointError);
+    CHECK(into.n_steps() == steps);
+    CHECK(into.particles.x == positions);
+  };
+  // 37 positions: the header and one per 32nd of the file
+  std::vector<std::size_t> at = {0, 5, 24, 26, 35};
+  for (std::size_t k = 0; k < 32; ++k)
+    at.push_back(k * bytes.size() / 32 + (7919 * k) % (bytes.size() / 32));
+  for (const std::size_t p : at)
+    {
+      INFO("byte " << p << " of " << bytes.size());
+      std::string b = bytes;
+      b[p]          = static_cast<char>(b[p] ^ 0x01);
+      refused(b);
+    }
+  refused(bytes + "x");
+  refused(bytes.substr(0, bytes.size() - 1));
+  refused("rockfill-dem-checkpoint 2\n" + bytes.substr(bytes.find('\n') + 1));
+  // the intact one restores
+  std::stringstream in(bytes);
+  load_checkpoint(in, into);
+  CHECK(into.n_steps() == sim.n_steps());
+}
+
+TEST_CASE("checkpoint: a consistent-looking but impossible model (indices "
+          "out of range, NaN, negative radius, sizes that disagree) is "
+          "refused with the reason",
+          "[checkpoint]")
+{
+  const auto refused = [](Simulation<2> &bad, const std::string &reason) {
+    std::stringstream s;
+    save_checkpoint(s, bad); // a correct frame: only the content is wrong
+    Simulation<2> into;
+    INFO(reason);
+    CHECK_THROWS_WITH(load_checkpoint(s, into),
+                      Catch::Contains("impossible model") &&
+                        Catch::Contains(reason));
+  };
+  {
+    Simulation<2> m = make_model();
+    m.bonds()->a[3] = 1000000000u;
+    refused(m, "bond member a[3] = 1000000000 is not below");
+  }
+  {
+    Simulation<2> m      = make_model();
+    m.particles.x[1].x() = std::nan("");
+    refused(m, "body position[1] is not finite");
+  }
+  {
+    Simulation<2> m       = make_model();
+    m.particles.radius[2] = -1e-3;
+    refused(m, "member radius[2]");
+  }
+  {
+    Simulation<2> m = make_model();
+    m.particles.mass.pop_back();
+    refused(m, "body mass has");
+  }
+  {
+    Simulation<2> m     = make_model();
+    m.particles.body[0] = 7;
+    refused(m, "member 0 is not in the range of its body 7");
+  }
+  {
+    Simulation<2> m = make_model();
+    for (int k = 0; k < 5; ++k)
+      m.step();
+    auto &nl = const_cast<NeighborList<2> &>(m.neighbors());
+    REQUIRE(!nl.partner.empty());
+    nl.partner[0] = 1u << 30;
+    refused(m, "contact partner[0]");
+  }
 }
