@@ -1,6 +1,7 @@
 // Running a prepared scene: status, summary.json, resources, file list.
 #include <cases/app/run_execution.h>
 
+#include <cases/run/output_checks.h>
 #include <cases/run/stop_signals.h>
 
 #include <dem/core/parallel.h>
@@ -47,6 +48,27 @@ namespace rockfill::cases
       JsonNode build = res["build"];
       build.set("native", ROCKFILL_BUILD_NATIVE != 0);
       build.set("coupling", ROCKFILL_BUILD_COUPLING != 0);
+    }
+
+    /**
+     * The backstop of the watchdog: a run whose summary.json or CSV tables
+     * hold a non-finite number or an impossible value (void ratio <= 0,
+     * ...) did not succeed, whatever its stages said; the SimulationError
+     * names the quantity and where it is.
+     */
+    void
+    require_possible_outputs(const OutputFolder &folder, const Json &summary)
+    {
+      std::string what = impossible_in_json(summary);
+      if (!what.empty())
+        what = "summary.json: " + what;
+      for (const auto &f : folder.written())
+        if (what.empty() && f.size() > 4 && f.substr(f.size() - 4) == ".csv")
+          what = impossible_in_csv(folder.file(f), f);
+      if (!what.empty())
+        throw dem::SimulationError(
+          "the outputs hold an impossible value: " + what +
+          "; the model did not stay physical (see the warnings)");
     }
 
     /// The run's outcome on stdout: status, reason, checkpoint, files.
@@ -117,6 +139,7 @@ namespace rockfill::cases
     try
       {
         s.scene->run(ctx);
+        require_possible_outputs(folder, summary);
         root.set("status", "ok");
       }
     catch (const StopRequested &e)

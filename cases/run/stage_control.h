@@ -1,7 +1,10 @@
 // What the time loops of a run need from the run itself: whether to show
-// progress lines and the run's checkpoints. It travels as an argument
-// (from the RunContext), never through global state.
+// progress lines, the run's checkpoints and where its warnings go. It
+// travels as an argument (from the RunContext), never through global state.
 #pragma once
+
+#include <functional>
+#include <string>
 
 namespace rockfill::cases
 {
@@ -11,5 +14,8 @@ namespace rockfill::cases
   {
     bool           progress    = true;    ///< show progress lines
     Checkpointing *checkpoints = nullptr; ///< the run's checkpoints, or none
+    /// a warning for summary.json (empty: the stage runs before the run's
+    /// summary exists, e.g. while a scene is prepared)
+    std::function<void(const std::string &)> warn;
   };
 } // namespace rockfill::cases

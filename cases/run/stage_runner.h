@@ -12,6 +12,7 @@
 
 #include <chrono>
 #include <functional>
+#include <sstream>
 #include <string>
 
 namespace rockfill::cases
@@ -47,6 +48,32 @@ namespace rockfill::cases
       return j;
     }
   };
+
+  /// Fewer steps than this in a stage that ran to its limit: the time
+  /// step is too coarse to resolve the stage (e.g. very soft contacts).
+  inline constexpr unsigned long min_stage_steps = 10;
+
+  /// A warning (StageControl::warn) for a stage that a limit ended after
+  /// fewer than min_stage_steps steps, naming the step and the duration.
+  template <int dim>
+  void
+  warn_if_short(const dem::Simulation<dim> &sim,
+                const StageOutcome         &out,
+                const StageControl         &control)
+  {
+    if (out.criterion_met || out.steps >= min_stage_steps || !control.warn)
+      return;
+    std::ostringstream msg;
+    msg.precision(4);
+    msg << "stage '" << out.name << "' took only " << out.steps
+        << " time steps (" << out.end_reason << "): time step "
+        << sim.time_step() << " s for a stage of "
+        << out.end_time - out.start_time << " s (critical step "
+        << sim.critical_step().dt
+        << " s); its results are not resolved in time: check the contact "
+           "stiffnesses and masses";
+    control.warn(msg.str());
+  }
 
   /**
    * @brief Steps `sim` until `done(sim)` (checked every `check_interval`
@@ -133,6 +160,11 @@ namespace rockfill::cases
     out.end_time     = sim.time();
     out.wall_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     bar.finish(sim.time(), out.steps, out.end_reason);
+    // the warning first: it explains a failure of the check below
+    warn_if_short(sim, out, control);
+    // the watchdog checks every N steps: a stage shorter than that would
+    // otherwise end unchecked
+    sim.check_now("at the end of stage '" + name + "'");
     return out;
   }
 } // namespace rockfill::cases

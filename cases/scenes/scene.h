@@ -39,11 +39,15 @@ namespace rockfill::cases
     const SceneInfo &info;
     Checkpointing   *checkpoints = nullptr; ///< the run's, or none
 
-    /// What the time loops need: progress lines, checkpoints.
+    /// What the time loops need: progress lines, checkpoints, and
+    /// summary["warnings"] for their warnings.
     StageControl
     control() const
     {
-      return {info.progress, checkpoints};
+      const JsonNode warnings = summary["warnings"];
+      return {info.progress, checkpoints, [warnings](const std::string &w) {
+                warnings.push(w);
+              }};
     }
 
     /// summary["results"]: the key figures of the case

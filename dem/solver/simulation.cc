@@ -14,10 +14,48 @@ namespace rockfill::dem
   namespace
   {
     using Clock = std::chrono::steady_clock;
+
+    /// the watchdog's limit of a member's travel in one step, in radii
+    constexpr double max_travel_per_step = 0.5;
     inline double
     seconds_since(const Clock::time_point t0)
     {
       return std::chrono::duration<double>(Clock::now() - t0).count();
+    }
+
+    /**
+     * A stable step moves no member by more than a fraction of its radius
+     * (contacts are found and resolved within a step). An integration that
+     * pumps energy in at every impact (a step above the critical one, walls
+     * reflecting the members) grows in bursts, not by a steady ratio per
+     * check, and would escape the growth test; its speeds do not.
+     */
+    template <int dim, typename When>
+    void
+    check_travel(const Particles<dim> &p,
+                 const double          dt,
+                 const double          ke,
+                 const When           &when,
+                 const double          critical_dt)
+    {
+      for (unsigned m = 0; m < p.n_members(); ++m)
+        {
+          const double travel = p.mv[m].norm() * dt;
+          if (!(travel > max_travel_per_step * p.radius[m]))
+            continue;
+          std::ostringstream msg;
+          msg.precision(4);
+          msg << "kinetic energy blow-up: " << ke << " J";
+          when(msg);
+          msg << "; member " << m << " moves " << travel / p.radius[m]
+              << " of its radius per step (speed " << p.mv[m].norm()
+              << " m/s; allowed " << max_travel_per_step
+              << "): the integration is unstable or too coarse; time step "
+              << dt << " s, critical " << critical_dt
+              << " s; use a smaller time step or safety factor, do not force "
+                 "a step above the critical one, and check the stiffnesses";
+          throw SimulationError(msg.str());
+        }
     }
   } // namespace
 
@@ -152,6 +190,16 @@ namespace rockfill::dem
         // the leapfrog and makes the energy drift (measured: +30 % over
         // 1e5 steps in a disk gas), so it follows the critical step
         // downwards at once and upwards only through properties_changed().
+        // no stiffness anywhere (all zero) gives an infinite critical step:
+        // the first step would put every member at infinity
+        if (!(std::isfinite(critical_.dt) && critical_.dt > 0.0))
+          {
+            std::ostringstream msg;
+            msg << "the critical time step is " << critical_.dt
+                << " s: the contact, wall and bond stiffnesses give no finite "
+                   "step; give them positive finite values";
+            throw SimulationError(msg.str());
+          }
         const double dt  = settings.safety_factor * critical_.dt;
         dt_              = (reset_time_step_ || dt < dt_) ? dt : dt_;
         reset_time_step_ = false;
@@ -162,65 +210,128 @@ namespace rockfill::dem
   void
   Simulation<dim>::check_watchdog()
   {
-    std::ostringstream msg;
-    msg.precision(4);
+    check_finite();
+    check_kinetic_energy();
+    check_domain();
+    check_overlaps();
+  }
+
+  template <int dim>
+  void
+  Simulation<dim>::check_now(const std::string &when)
+  {
+    if (!watchdog.enabled || !initialised_)
+      return;
+    try
+      {
+        check_watchdog();
+      }
+    catch (const SimulationError &e)
+      {
+        throw SimulationError(when + ": " + e.what());
+      }
+  }
+
+  template <int dim>
+  void
+  Simulation<dim>::check_finite() const
+  {
+    // the loads too: a NaN force (zero mass, an infinite stiffness) makes
+    // the next positions NaN, but the outputs of this step already use it
     const auto &p = particles;
     for (unsigned b = 0; b < p.n_bodies(); ++b)
-      if (!p.x[b].allFinite() || !p.v[b].allFinite() || !std::isfinite(p.w[b]))
+      {
+        const char *what =
+          !p.x[b].allFinite()                          ? "position" :
+          !p.v[b].allFinite() || !std::isfinite(p.w[b]) ? "velocity" :
+          !p.force[b].allFinite() || !std::isfinite(p.torque[b]) ?
+                                                         "force or torque" :
+                                                         nullptr;
+        if (!what)
+          continue;
+        std::ostringstream msg;
+        msg.precision(4);
+        msg << "body " << b << " has a non-finite " << what << " at step "
+            << n_steps_ << " (t = " << time_
+            << " s): the integration is unstable or a property is not "
+               "finite; time step "
+            << dt_ << " s, critical " << critical_.dt
+            << " s; use a smaller time step or safety factor";
+        throw SimulationError(msg.str());
+      }
+  }
+
+  template <int dim>
+  void
+  Simulation<dim>::check_kinetic_energy()
+  {
+    // kinetic energy (inertial masses): sustained exponential growth
+    if (!(watchdog.ke_growth > 0.0))
+      return;
+    const auto &p  = particles;
+    double      ke = 0.0;
+    for (unsigned b = 0; b < p.n_bodies(); ++b)
+      ke += 0.5 * p.mass_scale *
+            (p.mass[b] * p.v[b].squaredNorm() + p.inertia[b] * p.w[b] * p.w[b]);
+    check_travel(p, dt_, ke, [&](std::ostream &o) {
+      o << " at step " << n_steps_ << " (t = " << time_ << " s)";
+    }, critical_.dt);
+    const bool grew = watchdog_ke_ > 0.0 && ke > watchdog.ke_floor &&
+                      ke > watchdog.ke_growth * watchdog_ke_;
+    ke_streak_ = grew ? ke_streak_ + 1 : 0;
+    if (ke_streak_ >= std::max(1u, watchdog.ke_checks))
+      {
+        std::ostringstream msg;
+        msg.precision(4);
+        msg << "kinetic energy blow-up: " << ke << " J at step " << n_steps_
+            << " (t = " << time_ << " s), more than " << watchdog.ke_growth
+            << " times the previous check's, " << ke_streak_
+            << " checks in a row (every " << watchdog.interval
+            << " steps): the integration is unstable; time step " << dt_
+            << " s, critical " << critical_.dt
+            << " s; use a smaller time step or safety factor (or stiffer "
+            << "damping), and do not force a step above the critical one";
+        throw SimulationError(msg.str());
+      }
+    watchdog_ke_ = ke;
+  }
+
+  template <int dim>
+  void
+  Simulation<dim>::check_domain() const
+  {
+    const auto &p = particles;
+    if (!(watchdog.lo.array() < watchdog.hi.array()).all())
+      return;
+    for (unsigned m = 0; m < p.n_members(); ++m)
+      if ((p.mx[m].array() < watchdog.lo.array()).any() ||
+          (p.mx[m].array() > watchdog.hi.array()).any())
         {
-          msg << "body " << b
-              << " has a non-finite position or velocity at step " << n_steps_
-              << " (t = " << time_ << " s): the integration is unstable; "
-              << "time step " << dt_ << " s, critical " << critical_.dt
-              << " s; use a smaller time step or safety factor";
+          std::ostringstream msg;
+          msg.precision(4);
+          msg << "member " << m << " (body " << p.body[m]
+              << ") left the domain at step " << n_steps_ << " (t = " << time_
+              << " s): position (" << p.mx[m].transpose() << ") m, velocity ("
+              << p.mv[m].transpose() << ") m/s, domain ("
+              << watchdog.lo.transpose() << ") to ("
+              << watchdog.hi.transpose() << ") m; it was pushed "
+              << "through a wall or ejected by an overlap: make the walls "
+                 "stiffer (wall kn against contact kn), the time step "
+                 "smaller (time step "
+              << dt_ << " s, critical " << critical_.dt
+              << " s), or the loading slower";
           throw SimulationError(msg.str());
         }
-    // kinetic energy (inertial masses): sustained exponential growth
-    if (watchdog.ke_growth > 0.0)
-      {
-        double ke = 0.0;
-        for (unsigned b = 0; b < p.n_bodies(); ++b)
-          ke +=
-            0.5 * p.mass_scale *
-            (p.mass[b] * p.v[b].squaredNorm() + p.inertia[b] * p.w[b] * p.w[b]);
-        const bool grew = watchdog_ke_ > 0.0 && ke > watchdog.ke_floor &&
-                          ke > watchdog.ke_growth * watchdog_ke_;
-        ke_streak_ = grew ? ke_streak_ + 1 : 0;
-        if (ke_streak_ >= std::max(1u, watchdog.ke_checks))
-          {
-            msg << "kinetic energy blow-up: " << ke << " J at step " << n_steps_
-                << " (t = " << time_ << " s), more than " << watchdog.ke_growth
-                << " times the previous check's, " << ke_streak_
-                << " checks in a row (every " << watchdog.interval
-                << " steps): the integration is unstable; time step " << dt_
-                << " s, critical " << critical_.dt
-                << " s; use a smaller time step or safety factor (or stiffer "
-                << "damping), and do not force a step above the critical one";
-            throw SimulationError(msg.str());
-          }
-        watchdog_ke_ = ke;
-      }
-    const bool box = (watchdog.lo.array() < watchdog.hi.array()).all();
-    if (box)
-      for (unsigned m = 0; m < p.n_members(); ++m)
-        if ((p.mx[m].array() < watchdog.lo.array()).any() ||
-            (p.mx[m].array() > watchdog.hi.array()).any())
-          {
-            msg << "member " << m << " (body " << p.body[m]
-                << ") left the domain at step " << n_steps_ << " (t = " << time_
-                << " s): position (" << p.mx[m].transpose() << ") m, velocity ("
-                << p.mv[m].transpose() << ") m/s, domain ("
-                << watchdog.lo.transpose() << ") to ("
-                << watchdog.hi.transpose() << ") m; it was pushed "
-                << "through a wall or ejected by an overlap: make the walls "
-                   "stiffer "
-                << "(wall kn against contact kn), the time step smaller (time "
-                   "step "
-                << dt_ << " s, critical " << critical_.dt
-                << " s), or the loading slower";
-            throw SimulationError(msg.str());
-          }
+  }
+
+  template <int dim>
+  void
+  Simulation<dim>::check_overlaps() const
+  {
     // overlaps beyond the allowed fraction of the smaller radius
+    const auto        &p = particles;
+    std::ostringstream msg;
+    msg.precision(4);
     for (unsigned i = 0; i < p.n_members(); ++i)
       for (unsigned k = neighbors_.row_begin[i];
            k < neighbors_.row_begin[i + 1];
@@ -232,12 +343,12 @@ namespace rockfill::dem
           const double rm = std::min(p.radius[i], p.radius[j]);
           if (ov > watchdog.max_overlap * rm)
             {
-              msg
-                << "members " << i << " and " << j << " overlap by " << ov / rm
-                << " of the smaller radius at step " << n_steps_
-                << " (t = " << time_ << " s; allowed " << watchdog.max_overlap
-                << "): the contact "
-                << "stiffness is too low for the load, or the loading too fast";
+              msg << "members " << i << " and " << j << " overlap by "
+                  << ov / rm << " of the smaller radius at step " << n_steps_
+                  << " (t = " << time_ << " s; allowed "
+                  << watchdog.max_overlap
+                  << "): the contact stiffness is too low for the load, or "
+                     "the loading too fast";
               throw SimulationError(msg.str());
             }
         }

@@ -155,6 +155,16 @@ namespace rockfill::dem
     void
     step();
 
+    /**
+     * The watchdog's checks now, whatever the step count (if it is
+     * enabled): at the end of a stage and before the results are written,
+     * so that a stage shorter than the watchdog's interval is checked too.
+     * Throws SimulationError naming the cause; `when` (e.g. "at the end of
+     * stage 'settle'") goes into the message.
+     */
+    void
+    check_now(const std::string &when);
+
     /// Ask the next step to compute diagnostics().
     void
     request_diagnostics()
@@ -264,6 +274,14 @@ namespace rockfill::dem
   private:
     void
     check_watchdog();
+    void
+    check_finite() const;
+    void
+    check_kinetic_energy();
+    void
+    check_domain() const;
+    void
+    check_overlaps() const;
     void
     rebuild();
     void

@@ -3,6 +3,7 @@
 #include <cases/scenes/box/box_scene.h>
 
 #include <cases/input/input_error.h>
+#include <cases/run/output_checks.h>
 
 #include <dem/builders/packing.h>
 
@@ -372,7 +373,13 @@ namespace rockfill::cases
   BoxScene::end_stage(Records &records, const unsigned stage)
   {
     step_with_diagnostics();
+    // the watchdog's last word on the stage: a state that is no longer
+    // physical (void ratio <= 0, NaN) stops the run here
+    const std::string when = "at the end of stage " + std::to_string(stage);
+    sim_.check_now(when);
     records.stages.add_row(history_row(stage));
+    require_possible_row(
+      records.stages.columns(), records.stages.rows().back(), when);
     record_psd(records, stage + 1);
   }
 } // namespace rockfill::cases

@@ -138,5 +138,9 @@ namespace rockfill::cases
     if (ctx.info.plots)
       plot_curve(ctx, diameter_);
     write_results(ctx, r);
+    // the one test of the scene failed (unstable, non-finite): so did the
+    // run, with its outputs written for the diagnosis
+    if (r.status.rfind("failed", 0) == 0)
+      throw dem::SimulationError("crushing test " + r.status);
   }
 } // namespace rockfill::cases

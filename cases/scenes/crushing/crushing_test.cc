@@ -343,6 +343,17 @@ namespace rockfill::cases
       snapshot(sim, "start");
 
     load_until_split(s, keep_curve, snapshot, largest, sim, res);
+    // the watchdog's checks at the end of the test, whatever its interval:
+    // a test is one result of a campaign, so its failure is its status
+    try
+      {
+        sim.check_now("at the end of the crushing test");
+      }
+    catch (const dem::SimulationError &e)
+      {
+        if (res.status.rfind("failed", 0) != 0)
+          res.status = std::string("failed: ") + e.what();
+      }
     // sigma_f = F_f/(h0 t), t = 1 m (docs/physics.md §6, 2D convention)
     res.sigma_f          = res.F_f / (res.h0 * dem::thickness_2d);
     res.largest_fragment = largest.fraction();

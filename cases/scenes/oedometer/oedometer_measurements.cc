@@ -28,7 +28,9 @@ namespace rockfill::cases
     const double    lat  = cell.lateral_stress_Pa;
     const auto     *b    = sim.bonds();
     const double    broken =
-      b ? 100.0 * (b->n_broken() - at_.broken_at_start) / b->size() : 0.0;
+      b && b->size() > 0 ?
+        100.0 * (b->n_broken() - at_.broken_at_start) / b->size() :
+        0.0;
     // void ratio e = (A_cell - A_s)/A_s; solids = exo-disk (grain) area, the
     // paper's convention, and member-disk area
     const double        a_cell = cell.width_m * h;

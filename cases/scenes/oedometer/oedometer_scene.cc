@@ -3,6 +3,7 @@
 #include <cases/scenes/oedometer/oedometer_scene.h>
 
 #include <cases/run/checkpointing.h>
+#include <cases/run/output_checks.h>
 
 #include <dem/io/checkpoint.h>
 #include <dem/io/vtk_writer.h>
@@ -247,7 +248,11 @@ namespace rockfill::cases
   void
   OedometerScene::start_the_test(RunContext &ctx)
   {
-    auto &sim           = specimen_.sim;
+    auto &sim = specimen_.sim;
+    // a specimen file with "bonds 0" is a packing of unbonded grains (a
+    // legitimate granular specimen, nothing to crush): the test runs on it
+    // with an empty bond set, so that every bond output reads 0
+    sim.enable_bonds();
     at_.broken_at_start = sim.bonds()->n_broken();
     switch_to_test_properties();
     cell_->build(ctx);
@@ -277,7 +282,7 @@ namespace rockfill::cases
 
     // stage 0: the specimen under the preparation stress
     snapshot(ctx);
-    records_->stages.add_row(measure(0, p_.specimen.prep.stress));
+    add_stage_row(0, p_.specimen.prep.stress);
     cell_->stage_end(ctx, 0, p_.specimen.prep.stress);
     ctx.summary["stages"].assign(Json::array());
     at_.next_record = sim.time();
@@ -364,7 +369,7 @@ namespace rockfill::cases
     at_.loading_wall += st.wall_seconds;
     sim.request_diagnostics();
     sim.step();
-    records_->stages.add_row(measure(k + 1, target));
+    add_stage_row(k + 1, target);
     if (fragments_)
       write_psd(ctx, k + 1, target);
     snapshot(ctx);
@@ -381,6 +386,19 @@ namespace rockfill::cases
           at_.chains_left.erase(cs);
           write_chains(ctx, cs);
         }
+  }
+
+  void
+  OedometerScene::add_stage_row(const unsigned stage, const double target)
+  {
+    // the watchdog's last word on the stage: a state that is no longer
+    // physical (void ratio <= 0, NaN) stops the run here
+    auto &sim = specimen_.sim;
+    sim.check_now("at the end of stage " + std::to_string(stage));
+    records_->stages.add_row(measure(stage, target));
+    require_possible_row(records_->stages.columns(),
+                         records_->stages.rows().back(),
+                         "at the end of stage " + std::to_string(stage));
   }
 
   void

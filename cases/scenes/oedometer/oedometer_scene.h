@@ -101,6 +101,10 @@ namespace rockfill::cases
     track_fragments();
     void
     snapshot(RunContext &ctx);
+    /// the stage's row of stages.csv, after the watchdog's checks; throws
+    /// dem::SimulationError if the state is not physical
+    void
+    add_stage_row(unsigned stage, double target);
     void
     record_pipeline(RunContext &ctx) const;
     void
