@@ -112,8 +112,7 @@ namespace rockfill::cases
   {
     const CsvFile f = read_csv(path);
     for (std::size_t r = 0; r < f.rows.size(); ++r)
-      for (std::size_t c = 0; c < f.columns.size() && c < f.rows[r].size();
-           ++c)
+      for (std::size_t c = 0; c < f.columns.size() && c < f.rows[r].size(); ++c)
         {
           const auto v = cell_value(f.rows[r][c]);
           if (!v)

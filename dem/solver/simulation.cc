@@ -242,11 +242,11 @@ namespace rockfill::dem
     for (unsigned b = 0; b < p.n_bodies(); ++b)
       {
         const char *what =
-          !p.x[b].allFinite()                          ? "position" :
+          !p.x[b].allFinite()                           ? "position" :
           !p.v[b].allFinite() || !std::isfinite(p.w[b]) ? "velocity" :
           !p.force[b].allFinite() || !std::isfinite(p.torque[b]) ?
-                                                         "force or torque" :
-                                                         nullptr;
+                                                          "force or torque" :
+                                                          nullptr;
         if (!what)
           continue;
         std::ostringstream msg;
@@ -273,9 +273,14 @@ namespace rockfill::dem
     for (unsigned b = 0; b < p.n_bodies(); ++b)
       ke += 0.5 * p.mass_scale *
             (p.mass[b] * p.v[b].squaredNorm() + p.inertia[b] * p.w[b] * p.w[b]);
-    check_travel(p, dt_, ke, [&](std::ostream &o) {
-      o << " at step " << n_steps_ << " (t = " << time_ << " s)";
-    }, critical_.dt);
+    check_travel(
+      p,
+      dt_,
+      ke,
+      [&](std::ostream &o) {
+        o << " at step " << n_steps_ << " (t = " << time_ << " s)";
+      },
+      critical_.dt);
     const bool grew = watchdog_ke_ > 0.0 && ke > watchdog.ke_floor &&
                       ke > watchdog.ke_growth * watchdog_ke_;
     ke_streak_ = grew ? ke_streak_ + 1 : 0;
@@ -313,8 +318,8 @@ namespace rockfill::dem
               << ") left the domain at step " << n_steps_ << " (t = " << time_
               << " s): position (" << p.mx[m].transpose() << ") m, velocity ("
               << p.mv[m].transpose() << ") m/s, domain ("
-              << watchdog.lo.transpose() << ") to ("
-              << watchdog.hi.transpose() << ") m; it was pushed "
+              << watchdog.lo.transpose() << ") to (" << watchdog.hi.transpose()
+              << ") m; it was pushed "
               << "through a wall or ejected by an overlap: make the walls "
                  "stiffer (wall kn against contact kn), the time step "
                  "smaller (time step "
@@ -345,8 +350,7 @@ namespace rockfill::dem
             {
               msg << "members " << i << " and " << j << " overlap by "
                   << ov / rm << " of the smaller radius at step " << n_steps_
-                  << " (t = " << time_ << " s; allowed "
-                  << watchdog.max_overlap
+                  << " (t = " << time_ << " s; allowed " << watchdog.max_overlap
                   << "): the contact stiffness is too low for the load, or "
                      "the loading too fast";
               throw SimulationError(msg.str());

@@ -378,8 +378,9 @@ namespace rockfill::cases
     const std::string when = "at the end of stage " + std::to_string(stage);
     sim_.check_now(when);
     records.stages.add_row(history_row(stage));
-    require_possible_row(
-      records.stages.columns(), records.stages.rows().back(), when);
+    require_possible_row(records.stages.columns(),
+                         records.stages.rows().back(),
+                         when);
     record_psd(records, stage + 1);
   }
 } // namespace rockfill::cases

@@ -29,8 +29,8 @@ namespace rockfill::cases
     const auto     *b    = sim.bonds();
     const double    broken =
       b && b->size() > 0 ?
-        100.0 * (b->n_broken() - at_.broken_at_start) / b->size() :
-        0.0;
+           100.0 * (b->n_broken() - at_.broken_at_start) / b->size() :
+           0.0;
     // void ratio e = (A_cell - A_s)/A_s; solids = exo-disk (grain) area, the
     // paper's convention, and member-disk area
     const double        a_cell = cell.width_m * h;

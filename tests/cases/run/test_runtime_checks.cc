@@ -26,7 +26,9 @@ namespace
 
   /// `rockfill run SCENE --output out ARGS` in `tmp`, quiet
   testing::CommandResult
-  run_scene(const TempDir &tmp, const std::string &scene, const std::string &args)
+  run_scene(const TempDir     &tmp,
+            const std::string &scene,
+            const std::string &args)
   {
     return testing::run_rockfill("run '" + scene + "' --output '" +
                                    (tmp / "out") + "' " + args +
@@ -46,7 +48,8 @@ TEST_CASE("output checks: a non-finite or impossible value is named, a "
           "documented NaN is not",
           "[runtime]")
 {
-  const double nan = std::nan(""), inf = std::numeric_limits<double>::infinity();
+  const double nan = std::nan(""),
+               inf = std::numeric_limits<double>::infinity();
   CHECK_THAT(cases::impossible_value("void_ratio", -17.0),
              Contains("void_ratio = -17") && Contains("must be > 0"));
   CHECK(cases::impossible_value("final_void_ratio", 0.26).empty());
@@ -119,17 +122,18 @@ TEST_CASE("runtime: a step above the critical one, forced, is stopped by "
           "[runtime][scene]")
 {
   TempDir    tmp;
-  const auto r = run_scene(tmp,
-                           source + "/cases/box_demo.prm",
-                           short_box +
-                             " --set 'integration/time step=1e-3'"
-                             " --set 'integration/allow supercritical time "
-                             "step=true'");
+  const auto r =
+    run_scene(tmp,
+              source + "/cases/box_demo.prm",
+              short_box + " --set 'integration/time step=1e-3'"
+                          " --set 'integration/allow supercritical time "
+                          "step=true'");
   INFO(r.out << r.err);
   CHECK(r.status == 1);
   const std::string s = summary_of(tmp);
-  CHECK_THAT(s, Contains("\"status\": \"failed\"") &&
-                  Contains("kinetic energy blow-up"));
+  CHECK_THAT(s,
+             Contains("\"status\": \"failed\"") &&
+               Contains("kinetic energy blow-up"));
 }
 
 TEST_CASE("runtime: very soft contacts (a step longer than the stages) end "
@@ -139,11 +143,10 @@ TEST_CASE("runtime: very soft contacts (a step longer than the stages) end "
   TempDir    tmp;
   const auto r = run_scene(tmp,
                            source + "/cases/box_demo.prm",
-                           short_box +
-                             " --set 'contact/normal stiffness=1e-3'"
-                             " --set 'contact/shear stiffness=1e-3'"
-                             " --set 'walls/normal stiffness=1e-3'"
-                             " --set 'walls/shear stiffness=1e-3'");
+                           short_box + " --set 'contact/normal stiffness=1e-3'"
+                                       " --set 'contact/shear stiffness=1e-3'"
+                                       " --set 'walls/normal stiffness=1e-3'"
+                                       " --set 'walls/shear stiffness=1e-3'");
   INFO(r.out << r.err);
   CHECK(r.status == 1);
   const std::string s = summary_of(tmp);
@@ -189,8 +192,9 @@ TEST_CASE("runtime: a specimen file with no bonds (unbonded grains) runs: "
   INFO(r.out << r.err);
   REQUIRE(r.status == 0);
   const std::string s = summary_of(tmp);
-  CHECK_THAT(s, Contains("\"status\": \"ok\"") && Contains("\"bonds\": 0") &&
-                  Contains("\"broken_bonds_percent_final\": 0.0"));
+  CHECK_THAT(s,
+             Contains("\"status\": \"ok\"") && Contains("\"bonds\": 0") &&
+               Contains("\"broken_bonds_percent_final\": 0.0"));
   // e = (A_cell - A_grains)/A_grains = 0.01/(9 pi 0.0149^2) - 1 = 0.593
   // before loading (the summary's initial void ratio)
   CHECK_THAT(s, Contains("\"initial_void_ratio\": 0.593"));
@@ -204,11 +208,10 @@ TEST_CASE("runtime: contacts without stiffness are stopped before their "
   tmp.write("unbonded.txt", unbonded_specimen());
   const auto r = run_scene(tmp,
                            source + "/cases/oedometer_small.prm",
-                           unbonded_test +
-                             " --set 'contact/normal stiffness=0'"
-                             " --set 'contact/shear stiffness=0'"
-                             " --set 'walls/normal stiffness=0'"
-                             " --set 'walls/shear stiffness=0'");
+                           unbonded_test + " --set 'contact/normal stiffness=0'"
+                                           " --set 'contact/shear stiffness=0'"
+                                           " --set 'walls/normal stiffness=0'"
+                                           " --set 'walls/shear stiffness=0'");
   INFO(r.out << r.err);
   CHECK(r.status != 0);
   if (r.status == 1)
