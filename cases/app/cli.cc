@@ -122,8 +122,9 @@ namespace rockfill::cases
       auto *weibull = app.add_subcommand(
         "weibull",
         "Weibull statistics (regression and maximum likelihood with 95 % "
-        "intervals, exact Kolmogorov-Smirnov test) of one column of positive "
-        "strengths; writes weibull.json and weibull.png");
+        "intervals, Kolmogorov-Smirnov test: exact up to 200 values, "
+        "asymptotic above) of one column of positive strengths; writes "
+        "weibull.json, weibull.png and summary.json");
       weibull->add_option("file", c.weibull.file, "The CSV file")
         ->type_name("FILE.csv");
       weibull
@@ -133,6 +134,10 @@ namespace rockfill::cases
         ->type_name("NAME");
       weibull->add_option("--output", c.weibull.output, "Output folder")
         ->type_name("DIR");
+      weibull->add_flag("--force",
+                        c.weibull.force,
+                        "Write into an output folder that holds another "
+                        "run's results (they are removed)");
       weibull
         ->add_option("--plotting-position",
                      c.plotting,
@@ -421,8 +426,8 @@ namespace rockfill::cases
           }
         validate(app, *subs.front(), c);
         c.run.command_line = c.resume.command_line = c.study.command_line =
-          joined(argc, argv);
-        c.study.executable = this_executable(argv[0]);
+          c.weibull.command_line                   = joined(argc, argv);
+        c.study.executable                         = this_executable(argv[0]);
         return dispatch(*subs.front(), c, hooks);
       }
     catch (const InputError &e)

@@ -1,4 +1,5 @@
 // The weibull command: strengths from CSV, statistics to JSON and a plot.
+#include <cases/app/commands.h>
 #include <cases/app/weibull_command.h>
 #include <cases/io/csv.h>
 
@@ -12,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 namespace rockfill::cases
@@ -118,7 +120,9 @@ namespace rockfill::cases
       JsonNode ks                  = JsonNode(j)["kolmogorov_smirnov"];
       ks.set("against", "the regression fit");
       ks.set("D_n", rep.ks_d);
-      ks.set("p_value_exact", rep.ks_p);
+      ks.set("p_value", rep.ks_p);
+      // which law of D_n gave the p-value and the critical values
+      ks.set("distribution", to_string(rep.ks_method));
       for (std::size_t k = 0; k < rep.ks_alpha.size(); ++k)
         {
           char key[32];
@@ -193,7 +197,8 @@ namespace rockfill::cases
         "%.4g]\n"
         "  KS: D_n = %.4f, p = %.4f (critical 0.20: %.4f, 0.10: %.4f, 0.05: "
         "%.4f)\n"
-        "  results in %s/ (weibull.json, weibull.png)\n",
+        "  KS distribution: %s\n"
+        "  results in %s/ (weibull.json, weibull.png, summary.json)\n",
         rep.n,
         column.c_str(),
         rep.regression.sigma0,
@@ -213,7 +218,44 @@ namespace rockfill::cases
         rep.ks_critical[0],
         rep.ks_critical[1],
         rep.ks_critical[2],
+        to_string(rep.ks_method).c_str(),
         folder.c_str());
+    }
+  } // namespace
+
+  namespace
+  {
+    /// The folder's record: what ran, on what, and how it ended.
+    void
+    write_summary(OutputFolder                &folder,
+                  const WeibullCommandOptions &o,
+                  const std::string           &name,
+                  const std::string           &status,
+                  const std::string           &reason)
+    {
+      Json j       = Json::object();
+      j["program"] = "rockfill weibull";
+      j["version"] = version_text();
+      j["status"]  = status;
+      if (!reason.empty())
+        j["reason"] = reason;
+      j["scene"]   = {{"file", o.file}, {"name", name}, {"type", "weibull"}};
+      j["command"] = o.command_line;
+      folder.write("summary.json",
+                   [&](std::ostream &s) { s << j.dump(2) << "\n"; });
+    }
+
+    std::unique_ptr<OutputFolder>
+    open_output_folder(const std::string &out_dir)
+    {
+      try
+        {
+          return std::make_unique<OutputFolder>(out_dir);
+        }
+      catch (const std::exception &e)
+        {
+          throw InputError(std::string("--output: ") + e.what());
+        }
     }
   } // namespace
 
@@ -224,13 +266,36 @@ namespace rockfill::cases
     const auto  values = read_strength_column(o.file, column);
     check_not_all_equal(values, o.file, column);
     const auto rep = weibull_report(values, o.plotting);
+    // the folder check of `rockfill run`: the same CSV's earlier results
+    // are replaced, another run's are not without --force
+    const std::string out  = output_directory(o);
+    const std::string name = std::filesystem::path(o.file).stem().string();
+    OutputFolder::check_reusable(out, name, "weibull", o.force);
 
-    OutputFolder folder(output_directory(o));
-    write_weibull_json(folder, o, column, rep);
-    write_plot_tables(folder, values, rep, o.plotting);
-    if (o.plots)
-      write_weibull_plot(folder, column);
-    print_report(rep, column, folder.path());
+    // --- from here on, things are written --------------------------------
+    const auto folder = open_output_folder(out);
+    folder->clear_earlier_results();
+    try
+      {
+        write_weibull_json(*folder, o, column, rep);
+        write_plot_tables(*folder, values, rep, o.plotting);
+        if (o.plots)
+          write_weibull_plot(*folder, column);
+        write_summary(*folder, o, name, "ok", "");
+      }
+    catch (const std::exception &e)
+      {
+        try
+          {
+            write_summary(*folder, o, name, "failed", e.what());
+          }
+        catch (const std::exception &)
+          {
+            // the reason is on stderr (exit status 1)
+          }
+        throw;
+      }
+    print_report(rep, column, folder->path());
     return 0;
   }
 } // namespace rockfill::cases

@@ -24,9 +24,17 @@ namespace rockfill::cases
     std::string      file, column, output;
     PlottingPosition plotting = PlottingPosition::mean_rank;
     bool             plots    = true;
+    bool             force    = false; ///< write over another run's folder
+    std::string      command_line;
   };
 
-  /// Runs the statistics and writes weibull.json and weibull.png.
+  /**
+   * @brief Runs the statistics and writes weibull.json, the plot's tables,
+   * weibull.png and summary.json (its folder's record, so that the folder
+   * check of `rockfill run` applies: a folder holding another run's
+   * results is refused without --force). Bad input: InputError, nothing
+   * written.
+   */
   int
   run_weibull_command(const WeibullCommandOptions &options);
 } // namespace rockfill::cases

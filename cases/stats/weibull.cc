@@ -101,12 +101,43 @@ namespace rockfill::cases
       return {b, std::exp(-a / b)};
     }
 
+    /// (m_hat, m_hat ln sigma0_hat) of the regression on one sample of the
+    /// standard law (sigma0 = m = 1), drawn already sorted: the order
+    /// statistics of the unit exponential, E_(i) = sum_{j<=i} Z_j/(n-j+1)
+    /// (Renyi 1953), so no sort is needed. yc: the centred ranks' y.
+    std::pair<double, double>
+    standard_pivots(const std::vector<double> &yc,
+                    const double               ym,
+                    std::mt19937_64           &rng,
+                    std::vector<double>       &x)
+    {
+      std::exponential_distribution<double> z;
+      const std::size_t                     n = yc.size();
+      double                                e = 0.0, xm = 0.0;
+      for (std::size_t i = 0; i < n; ++i)
+        {
+          e += z(rng) / static_cast<double>(n - i);
+          x[i] = std::log(e);
+          xm += x[i];
+        }
+      xm /= n;
+      double sxx = 0.0, sxy = 0.0;
+      for (std::size_t i = 0; i < n; ++i)
+        {
+          sxx += (x[i] - xm) * (x[i] - xm);
+          sxy += (x[i] - xm) * yc[i];
+        }
+      const double b = sxy / sxx;
+      return {b, b * xm - ym}; // b ln(sigma0_hat) = b (xm - ym/b)
+    }
+
     /**
      * 95 % intervals of a regression fit from the pivotal quantities of
      * the Weibull law (Thoman, Bain & Antle 1969): m_hat/m and
      * m_hat ln(sigma0_hat/sigma0) have distributions free of (sigma0, m),
-     * estimated from 1000 samples of the fitted law (seeded: the same
-     * data give the same intervals). The textbook OLS errors are not used:
+     * estimated from 1000 samples of the standard law (seeded: the same
+     * data give the same intervals; O(n) per sample, so 20 000 values take
+     * ~0.3 s). The textbook OLS errors are not used:
      * the residuals of ranked data are correlated and they cover the truth
      * in only ~25-40 % of samples (measured,
      * tests/cases/stats/test_weibull.cc).
@@ -116,18 +147,19 @@ namespace rockfill::cases
                       const unsigned         n,
                       const PlottingPosition pp)
     {
-      const int                         B = 1000;
-      std::mt19937_64                   rng(0x5eed + n);
-      std::weibull_distribution<double> law(f.m, f.sigma0);
-      std::vector<double>               ratio(B), shift(B), x(n);
-      for (int k = 0; k < B; ++k)
+      const int           B = 1000;
+      std::mt19937_64     rng(0x5eed + n);
+      std::vector<double> ratio(B), shift(B), x(n), yc(n);
+      double              ym = 0.0;
+      for (unsigned i = 0; i < n; ++i)
         {
-          for (double &v : x)
-            v = law(rng);
-          const auto [mb, sb] = regression_estimate(x, pp);
-          ratio[k]            = mb / f.m;
-          shift[k]            = mb * std::log(sb / f.sigma0);
+          yc[i] = std::log(std::log(1.0 / survival_at_rank(i + 1, n, pp)));
+          ym += yc[i] / n;
         }
+      for (double &v : yc)
+        v -= ym;
+      for (int k = 0; k < B; ++k)
+        std::tie(ratio[k], shift[k]) = standard_pivots(yc, ym, rng, x);
       std::sort(ratio.begin(), ratio.end());
       std::sort(shift.begin(), shift.end());
       const auto q = [&](const std::vector<double> &v, const double p) {
@@ -190,7 +222,8 @@ namespace rockfill::cases
         z[i]  = s[i] / ref;
         lz[i] = std::log(z[i]); // mean(lz) = 0
       }
-    double m = weibull_regression(s, PlottingPosition::mean_rank).m;
+    // the start: the regression slope (without its bootstrap intervals)
+    double m = regression_estimate(s, PlottingPosition::mean_rank).first;
     if (!(m > 0.0))
       m = 1.0;
     // g(m) = sum z^m ln z / sum z^m - 1/m - mean(ln z)
@@ -327,8 +360,23 @@ namespace rockfill::cases
     }
   } // namespace
 
+  KsMethod
+  ks_method(const unsigned n)
+  {
+    return n <= ks_exact_max_n ? KsMethod::exact : KsMethod::asymptotic;
+  }
+
+  std::string
+  to_string(const KsMethod method)
+  {
+    return method == KsMethod::exact ?
+             "exact (Marsaglia, Tsang & Wang 2003)" :
+             "asymptotic (Kolmogorov's limit at (sqrt(n) + 0.12 + "
+             "0.11/sqrt(n)) D, Stephens 1970)";
+  }
+
   double
-  ks_cdf(const unsigned n, const double d)
+  ks_cdf_exact(const unsigned n, const double d)
   {
     const double nd = n * d;
     if (d <= 0.5 / n)
@@ -345,6 +393,12 @@ namespace rockfill::cases
       return 1.0;
     if (d >= 1.0 - 1.0 / n)
       return 1.0 - 2.0 * std::pow(1.0 - d, n);
+    // Massart (1990): 1 - P(D_n < d) <= 2 exp(-2 n d^2) < 2^-53 for
+    // n d^2 > 27 ln 2 = 18.71: 1 to double precision. This bounds the
+    // matrix size to ~8.7 sqrt(n) (a poor fit of many values would
+    // otherwise cost a matrix of order 2 n d).
+    if (nd * d > 18.72)
+      return 1.0;
 
     // Marsaglia, Tsang & Wang (2003)
     const int    k = static_cast<int>(nd) + 1;
@@ -383,10 +437,60 @@ namespace rockfill::cases
   }
 
   double
+  kolmogorov_cdf(const double x)
+  {
+    if (x <= 0.0)
+      return 0.0;
+    // small x: K(x) is tiny and the terms of the alternating series
+    // cancel, so the dual (Jacobi theta) form, which converges fast there,
+    // K(x) = sqrt(2 pi)/x sum_{k>=1} exp(-(2k-1)^2 pi^2 / (8 x^2))
+    // (the split at 1.18 as in Press et al., Numerical Recipes, 3rd ed.,
+    // §6.14.12)
+    const double pi = 3.14159265358979323846;
+    double       s  = 0.0;
+    if (x < 1.18)
+      {
+        for (int k = 1; k <= 20; ++k)
+          s += std::exp(-(2 * k - 1) * (2 * k - 1) * pi * pi / (8 * x * x));
+        return std::sqrt(2.0 * pi) / x * s;
+      }
+    for (int k = 1; k <= 100; ++k)
+      {
+        const double t = std::exp(-2.0 * k * k * x * x);
+        s += (k % 2 ? t : -t);
+        if (t < 1e-17)
+          break;
+      }
+    return 1.0 - 2.0 * s;
+  }
+
+  double
+  ks_cdf_asymptotic(const unsigned n, const double d)
+  {
+    if (d <= 0.5 / n)
+      return 0.0; // exact: D_n >= 1/(2n) always
+    if (d >= 1.0)
+      return 1.0;
+    const double rn = std::sqrt(static_cast<double>(n));
+    return kolmogorov_cdf((rn + 0.12 + 0.11 / rn) * d);
+  }
+
+  double
+  ks_cdf(const unsigned n, const double d)
+  {
+    return ks_method(n) == KsMethod::exact ? ks_cdf_exact(n, d) :
+                                             ks_cdf_asymptotic(n, d);
+  }
+
+  double
   ks_critical_value(const unsigned n, const double alpha)
   {
-    double lo = 0.5 / n, hi = 1.0;
-    for (int it = 0; it < 100; ++it)
+    // Massart's bound P(D_n >= d) <= 2 exp(-2 n d^2) puts the critical
+    // value below sqrt(ln(2/alpha)/(2n)): the bisection never evaluates
+    // the exact form at a large d (a matrix of order ~n at d = 0.5)
+    double lo = 0.5 / n,
+           hi = std::min(1.0, std::sqrt(std::log(2.0 / alpha) / (2.0 * n)));
+    for (int it = 0; it < 100 && hi - lo > 1e-13; ++it)
       {
         const double mid = 0.5 * (lo + hi);
         if (1.0 - ks_cdf(n, mid) > alpha)
@@ -445,6 +549,7 @@ namespace rockfill::cases
     r.likelihood = weibull_maximum_likelihood(s);
     r.ks_d       = ks_statistic(s, r.regression.sigma0, r.regression.m);
     r.ks_p       = 1.0 - ks_cdf(r.n, r.ks_d);
+    r.ks_method  = ks_method(r.n);
     for (const double a : r.ks_alpha)
       r.ks_critical.push_back(ks_critical_value(r.n, a));
     return r;

@@ -1,6 +1,7 @@
 // Weibull statistics of strengths: regression and maximum-likelihood fits
 // with confidence intervals, the one-sample Kolmogorov-Smirnov test with
-// its exact finite-n distribution, and the size effect (docs/physics.md §6).
+// its exact finite-n distribution (asymptotic above
+// ks_exact_max_n values), and the size effect (docs/physics.md §6).
 #pragma once
 
 #include <string>
@@ -66,12 +67,54 @@ namespace rockfill::cases
   double
   ks_statistic(std::vector<double> x, double sigma0, double m);
 
+  /// The sample size above which the KS distribution is evaluated
+  /// asymptotically: up to it the exact form costs <= ~10 ms at any d
+  /// (measured: 9 ms at n = 200 for the largest d it evaluates, 30 ms at n =
+  /// 300, 290 ms at n = 1000), and there the asymptotic form agrees with it
+  /// within 0.25 % in the critical values at alpha = 0.01..0.20 and within 0.01
+  /// in the p-value (tests/cases/stats/test_weibull.cc).
+  inline constexpr unsigned ks_exact_max_n = 200;
+
+  /// How P(D_n < d) is evaluated.
+  enum class KsMethod
+  {
+    exact,     ///< Marsaglia, Tsang & Wang (2003), n <= ks_exact_max_n
+    asymptotic ///< Kolmogorov's limit with Stephens' (1970) correction
+  };
+
+  /// The method ks_cdf() uses for a sample of n.
+  KsMethod
+  ks_method(unsigned n);
+  /// "exact (Marsaglia, Tsang & Wang 2003)" or "asymptotic (...)".
+  std::string
+  to_string(KsMethod method);
+
   /**
    * @brief Exact P(D_n < d) for the one-sample KS statistic:
    * Marsaglia, Tsang & Wang (2003, J. Stat. Softw. 8(18)), with the exact
    * special cases d <= 1/(2n), d <= 1/n and d >= 1 - 1/n
-   * (docs/physics.md §6). Valid for any n; cost grows as (n d)^3 log n.
+   * (docs/physics.md §6). Where Massart's (1990) bound
+   * P(D_n >= d) <= 2 exp(-2 n d^2) is below 2^-53 the result is 1 to double
+   * precision and is returned without the matrix. Valid for any n; cost
+   * grows as (n d)^3 log n, so at most as n^1.5 log n.
    */
+  double
+  ks_cdf_exact(unsigned n, double d);
+
+  /// Kolmogorov's limit law K(x) = lim P(sqrt(n) D_n < x)
+  /// = 1 - 2 sum_{k>=1} (-1)^(k-1) exp(-2 k^2 x^2).
+  double
+  kolmogorov_cdf(double x);
+
+  /**
+   * @brief Asymptotic P(D_n < d): Kolmogorov's limit law evaluated at
+   * (sqrt(n) + 0.12 + 0.11/sqrt(n)) d, the small-sample correction of
+   * Stephens (1970, J. R. Stat. Soc. B 32, 115-122; docs/physics.md §6).
+   */
+  double
+  ks_cdf_asymptotic(unsigned n, double d);
+
+  /// P(D_n < d) by the method of ks_method(n).
   double
   ks_cdf(unsigned n, double d);
 
@@ -97,6 +140,7 @@ namespace rockfill::cases
     unsigned            n = 0;
     WeibullFit          regression, likelihood;
     double              ks_d = 0.0, ks_p = 0.0; ///< against the regression fit
+    KsMethod            ks_method = KsMethod::exact; ///< how ks_p was found
     std::vector<double> ks_alpha{0.20, 0.10, 0.05};
     std::vector<double> ks_critical; ///< at ks_alpha
   };

@@ -59,6 +59,29 @@ namespace rockfill::cases
         }
     }
 
+    /// A variant's folder that `rockfill run` would refuse (another
+    /// scene's results, foreign files) is refused before any variant runs.
+    void
+    check_variant_folders(const Study &st, const std::string &out)
+    {
+      ErrorList errors;
+      for (const auto &v : st.variants)
+        try
+          {
+            OutputFolder::check_reusable(
+              (fs::path(out) / "variants" / v.folder).string(),
+              v.scene_name,
+              v.scene_type,
+              false);
+          }
+        catch (const InputError &e)
+          {
+            for (const auto &l : e.lines())
+              errors.add("variant '" + v.name + "': " + l);
+          }
+      errors.throw_if_any();
+    }
+
     void
     announce(const Study &st, const bool timed)
     {
@@ -76,20 +99,79 @@ namespace rockfill::cases
     }
   } // namespace
 
+  namespace
+  {
+    /// The study's status from its variants: interrupted by a signal,
+    /// failed (a variant or its error), or ok.
+    void
+    settle_status(Study &st)
+    {
+      st.status = "ok";
+      for (const auto &v : st.variants)
+        if (!v.ok || !v.error_failure.empty())
+          st.status = "failed";
+      if (st.stop_signal != 0)
+        st.status = "interrupted";
+    }
+
+    void
+    write_failed_study(Study              &st,
+                       OutputFolder       &folder,
+                       const bool          timed,
+                       const StudyOptions &o,
+                       const std::string  &reason)
+    {
+      try
+        {
+          study::compute_errors(st, folder.path());
+          st.status = "failed";
+          st.reason = reason;
+          study::write_outputs(st, folder, timed, o.command_line, o.executable);
+        }
+      catch (const std::exception &)
+        {
+          // the reason is on stderr; the folder takes no file
+        }
+    }
+
+    /// Exit status: 128 + the signal (as `rockfill run`), 1 failed, 0 ok.
+    int
+    exit_status(const Study &st)
+    {
+      return st.status == "interrupted" ? 128 + st.stop_signal :
+             st.status == "failed"      ? 1 :
+                                          0;
+    }
+  } // namespace
+
   int
   run_study(const StudyOptions &o)
   {
     Study      st    = prepared_study(o);
     const bool timed = st.jobs == 1;
+    const auto out   = output_directory(o, st);
+    check_variant_folders(st, out);
 
     // --- from here on, things are written --------------------------------
-    const auto        folder  = open_output_folder(output_directory(o, st));
+    const auto        folder  = open_output_folder(out);
     const std::string out_dir = folder->path();
     if (!o.quiet)
       announce(st, timed);
-    study::run_variants(st, o.executable, out_dir, o.quiet, o.reuse);
-    study::compute_errors(st, out_dir);
-    study::write_outputs(st, *folder, timed, o.command_line, o.executable);
-    return study::print_results(st, timed, out_dir) ? 0 : 1;
+    try
+      {
+        study::run_variants(st, o.executable, out_dir, o.quiet, o.reuse);
+        study::compute_errors(st, out_dir);
+        settle_status(st);
+        study::write_outputs(st, *folder, timed, o.command_line, o.executable);
+      }
+    catch (const std::exception &e)
+      {
+        // a runtime failure (a folder that cannot be made, a disk full):
+        // study.json says so if it can still be written; exit status 1
+        write_failed_study(st, *folder, timed, o, e.what());
+        throw std::runtime_error(std::string("study stopped: ") + e.what());
+      }
+    study::print_results(st, timed, out_dir);
+    return exit_status(st);
   }
 } // namespace rockfill::cases

@@ -3,6 +3,8 @@
 // with the study's metric (curve, scalars or analytic; study_metrics.cc).
 #include <cases/study/study_steps.h>
 
+#include <cases/run/stop_signals.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -21,6 +23,15 @@ namespace rockfill::cases::study
     if (!in)
       throw std::runtime_error("cannot read " + file.string());
     return Json::parse(in);
+  }
+
+  std::string
+  variant_status(const Variant &v)
+  {
+    return !v.started                    ? "not run" :
+           v.ok                          ? "ok" :
+           v.run_status == "interrupted" ? "interrupted" :
+                                           "failed";
   }
 
   namespace
@@ -62,6 +73,7 @@ namespace rockfill::cases::study
           summary                  = read_summary(folder / "summary.json");
           const std::string status = summary.value("status", std::string());
           v.ok                     = status == "ok";
+          v.run_status             = status;
           v.reason =
             summary.contains("reason") && summary["reason"].is_string() ?
               summary["reason"].get<std::string>() :
@@ -100,6 +112,11 @@ namespace rockfill::cases::study
                           e);
       else
         e.strain_l2 = e.strain_max = e.strain_max_abs = std::nan("");
+      if (e.n_matched == 0)
+        throw std::runtime_error("no row of " + st.history_file +
+                                 " lies in the reference's range "
+                                 "of " +
+                                 st.curve.strain_column);
       v.errors = {{"stress L2", e.stress_l2},
                   {"stress max", e.stress_max},
                   {"stress max Pa", e.stress_max_Pa},
@@ -109,6 +126,11 @@ namespace rockfill::cases::study
                   {"matched rows", double(e.n_matched)},
                   {"rows outside", double(e.n_outside)}};
       v.error  = v.errors[st.measure];
+      if (!std::isfinite(v.error))
+        throw std::runtime_error("error measure '" + st.measure +
+                                 "' is not a number (" + st.stages_file +
+                                 " of the reference or of the variant "
+                                 "missing or without matching stages)");
     }
 
     /// metric scalars: the relative difference of each summary.json key
@@ -119,16 +141,24 @@ namespace rockfill::cases::study
                   const Json  &ref_summary,
                   Variant     &v)
     {
-      double worst = 0.0;
+      double      worst = 0.0;
+      std::string missing;
       for (const auto &key : st.scalars)
         {
-          const double d = relative_difference(json_number(summary, key),
-                                               json_number(ref_summary, key));
-          v.errors[key]  = d;
-          v.errors[key + " value"] = json_number(summary, key);
+          const double x           = json_number(summary, key),
+                       r           = json_number(ref_summary, key);
+          const double d           = relative_difference(x, r);
+          v.errors[key]            = d;
+          v.errors[key + " value"] = x;
           worst                    = std::isnan(d) ? d : std::max(worst, d);
+          if (!std::isfinite(x) || !std::isfinite(r))
+            missing += std::string(missing.empty() ? "" : "; ") + "scalar '" +
+                       key + "': no finite number in summary.json of " +
+                       (!std::isfinite(x) ? "the variant" : "the reference");
         }
       v.error = st.measure == "max" ? worst : v.errors[st.measure];
+      if (!missing.empty())
+        throw std::runtime_error(missing);
     }
 
     /// metric analytic: the computed value against the analytic one, both
@@ -136,9 +166,15 @@ namespace rockfill::cases::study
     void
     analytic_error(const Study &st, const Json &summary, Variant &v)
     {
-      v.error = relative_difference(json_number(summary, st.value_key),
-                                    json_number(summary, st.analytic_key));
+      const double x       = json_number(summary, st.value_key),
+                   a       = json_number(summary, st.analytic_key);
+      v.error              = relative_difference(x, a);
       v.errors["analytic"] = v.error;
+      if (!std::isfinite(x) || !std::isfinite(a))
+        throw std::runtime_error(
+          "no finite number at '" +
+          (!std::isfinite(x) ? st.value_key : st.analytic_key) +
+          "' in the variant's summary.json");
     }
   } // namespace
 
@@ -150,14 +186,28 @@ namespace rockfill::cases::study
     };
     std::vector<Json> summaries(st.variants.size());
     for (std::size_t k = 0; k < st.variants.size(); ++k)
-      summaries[k] =
-        read_variant_summary(st.variants[k], folder(st.variants[k]));
+      {
+        Variant &v = st.variants[k];
+        if (v.started)
+          summaries[k] = read_variant_summary(v, folder(v));
+        else
+          v.reason = st.stop_signal != 0 ?
+                       "not run: the study was stopped by " +
+                         signal_name(st.stop_signal) :
+                       std::string("not run: the study stopped before it");
+      }
     const Variant &ref = st.variants[st.ref_index];
     for (std::size_t k = 0; k < st.variants.size(); ++k)
       {
         Variant &v = st.variants[k];
-        if (!v.ok || (!ref.ok && st.metric != "analytic"))
-          continue;
+        if (!v.ok)
+          continue; // its status and reason say why
+        if (!ref.ok && st.metric != "analytic")
+          {
+            v.error_failure =
+              "the reference variant '" + ref.name + "' has no results";
+            continue;
+          }
         try
           {
             if (st.metric == "curve")
@@ -169,7 +219,8 @@ namespace rockfill::cases::study
           }
         catch (const std::exception &e)
           {
-            v.reason = std::string("error not computed: ") + e.what();
+            v.error_failure =
+              std::string("metric ") + st.metric + ": " + e.what();
           }
       }
   }

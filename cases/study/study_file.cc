@@ -5,12 +5,14 @@
 
 #include <deal.II/base/utilities.h>
 
+#include <cases/app/loaded_scene.h>
 #include <cases/input/input_error.h>
 #include <cases/input/scene_file.h>
 #include <cases/scenes/registry.h>
 
 #include <algorithm>
 #include <cctype>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
@@ -112,6 +114,49 @@ namespace rockfill::cases::study
       settings.origin[a.name] = a.origin;
     }
 
+    /// Why a variant name cannot name its folder under variants/ (empty:
+    /// it can): the name must not lead out of variants/ ("..", "/...") nor
+    /// hide its folder (".name"), nor carry control characters into file
+    /// names, logs and the plot.
+    std::string
+    variant_name_problem(const std::string &name)
+    {
+      if (name.empty())
+        return "is empty";
+      if (name[0] == '.')
+        return "starts with '.'";
+      for (const char c : name)
+        {
+          const auto u = static_cast<unsigned char>(c);
+          if (c == '/' || c == '\\')
+            return std::string("contains '") + c + "'";
+          if (u < 0x20 || u == 0x7f)
+            return "contains a control character (code " + std::to_string(u) +
+                   ")";
+        }
+      return "";
+    }
+
+    /// The name with its control characters as \xNN (for a message).
+    std::string
+    printable(const std::string &name)
+    {
+      std::string out;
+      for (const char c : name)
+        {
+          const auto u = static_cast<unsigned char>(c);
+          if (u < 0x20 || u == 0x7f)
+            {
+              char hex[8];
+              std::snprintf(hex, sizeof hex, "\\x%02x", u);
+              out += hex;
+            }
+          else
+            out += c;
+        }
+      return out;
+    }
+
     /// An override of variant `name` (the variant made on its first one).
     void
     add_variant_override(const Assignment  &a,
@@ -124,6 +169,13 @@ namespace rockfill::cases::study
                              [&](const Variant &v) { return v.name == name; });
       if (it == st.variants.end())
         {
+          const std::string problem = variant_name_problem(name);
+          if (!problem.empty())
+            errors.add(a.origin + ": variant name '" + printable(name) + "' " +
+                       problem +
+                       "; allowed: printable characters except '/' and "
+                       "'\\', not starting with '.' (the name gives the "
+                       "variant's folder under variants/)");
           st.variants.push_back({});
           st.variants.back().name = name;
           it                      = st.variants.end() - 1;
@@ -304,26 +356,49 @@ namespace rockfill::cases::study
 
     // ---- the variants' scenes and the metric ----------------------------
 
-    /// The scene type of a variant, its parameters read as `rockfill run`
-    /// reads them (InputError for a bad override).
-    std::string
-    variant_scene_type(const std::vector<Assignment> &base,
-                       const Study                   &st,
-                       const Variant                 &v)
+    /// A variant's scene read, checked and built as `rockfill run` does
+    /// before it writes anything (parse_parameters, prepare: a packing
+    /// file, a time step above the critical one...), so that a variant
+    /// that cannot start is bad input of the study. Sets its scene name
+    /// and type; InputError for every problem.
+    void
+    check_variant_scene(const std::vector<Assignment> &base,
+                        const Study                   &st,
+                        Variant                       &v)
     {
       auto a = base;
       a.insert(a.end(), st.common.begin(), st.common.end());
       a.insert(a.end(), v.overrides.begin(), v.overrides.end());
-      const std::string type =
-        assigned_value(a, "scene/type", scene_types().front());
-      auto                     scene = create_scene(type);
-      CommonParameters         common;
-      dealii::ParameterHandler prm;
-      common.declare(prm);
-      scene->declare_parameters(prm);
-      apply_assignments(prm, a);
-      scene->parse_parameters(prm);
-      return type;
+      if (!st.plots)
+        a.push_back(parse_override("output/plots=false"));
+      LoadedScene s;
+      s.load(assigned_value(a, "scene/type", scene_types().front()),
+             std::move(a));
+      s.scene->parse_parameters(s.prm);
+      SceneInfo info;
+      info.file      = st.base_scene;
+      info.directory = fs::path(st.base_scene).parent_path().string();
+      info.name      = s.common.name.empty() ?
+                         fs::path(st.base_scene).stem().string() :
+                         s.common.name;
+      info.seed      = s.common.seed;
+      info.plots     = s.common.plots;
+      info.progress  = false;
+      try
+        {
+          s.scene->prepare(info);
+        }
+      catch (const InputError &)
+        {
+          throw;
+        }
+      catch (const std::exception &e)
+        {
+          throw InputError(std::string("the scene cannot be built: ") +
+                           e.what());
+        }
+      v.scene_name = info.name;
+      v.scene_type = s.type;
     }
 
     void
@@ -331,10 +406,11 @@ namespace rockfill::cases::study
     {
       const auto base = read_scene_file(st.base_scene);
       ErrorList  errors;
-      for (const auto &v : st.variants)
+      for (auto &v : st.variants)
         try
           {
-            st.base_type = variant_scene_type(base, st, v);
+            check_variant_scene(base, st, v);
+            st.base_type = v.scene_type;
           }
         catch (const InputError &e)
           {

@@ -4,6 +4,7 @@
 #include <cases/study/study_steps.h>
 
 #include <cases/io/plot.h>
+#include <cases/run/stop_signals.h>
 
 #include <algorithm>
 #include <cctype>
@@ -88,7 +89,7 @@ namespace rockfill::cases::study
         for (std::size_t k = 0; k < st.variants.size(); ++k)
           {
             const auto &v = st.variants[k];
-            o << csv_text(v.name) << "," << (v.ok ? "ok" : "failed") << ","
+            o << csv_text(v.name) << "," << variant_status(v) << ","
               << (k == st.ref_index) << "," << v.run_total << ","
               << v.wall_clock << "," << v.error;
             for (const auto &m : measures)
@@ -163,6 +164,21 @@ namespace rockfill::cases::study
                   " - 1| of each variant");
     }
 
+    /// One line per variant that failed to run or whose error failed.
+    Json
+    failures(const Study &st)
+    {
+      Json list = Json::array();
+      for (const auto &v : st.variants)
+        if (!v.ok)
+          list.push_back("variant '" + v.name + "': " + variant_status(v) +
+                         (v.reason.empty() ? "" : ": " + v.reason));
+        else if (!v.error_failure.empty())
+          list.push_back("variant '" + v.name +
+                         "': error not computed: " + v.error_failure);
+      return list;
+    }
+
     /// study.json's entry of a variant
     Json
     variant_json(const Variant &v, const bool pareto)
@@ -173,9 +189,15 @@ namespace rockfill::cases::study
       vj["overrides"] = Json::object();
       for (const auto &a : v.overrides)
         vj["overrides"][a.path()] = a.value;
-      vj["status"] = (v.ok ? "ok" : "failed");
+      vj["status"] = variant_status(v);
       if (!v.reason.empty())
         vj["reason"] = (v.reason);
+      // whether its error against the reference was computed, and why not
+      vj["error_status"] = !v.ok                   ? "not computed" :
+                           v.error_failure.empty() ? "ok" :
+                                                     "failed";
+      if (!v.error_failure.empty())
+        vj["error_reason"] = v.error_failure;
       vj["exit_status"]          = (v.exit_status);
       vj["wall_clock_s"]         = (v.run_total);
       vj["process_wall_clock_s"] = (v.wall_clock);
@@ -196,8 +218,14 @@ namespace rockfill::cases::study
                      const std::string  &exe,
                      const TimeAndError &p)
     {
-      Json j             = Json::object();
-      j["program"]       = ("rockfill study");
+      Json j        = Json::object();
+      j["program"]  = ("rockfill study");
+      j["status"]   = st.status;
+      j["failures"] = failures(st);
+      if (!st.reason.empty())
+        j["reason"] = st.reason;
+      if (st.stop_signal != 0)
+        j["stopped_by"] = signal_name(st.stop_signal);
       j["command"]       = (command);
       j["study_file"]    = (st.file);
       j["base_scene"]    = (st.base_scene);
@@ -292,17 +320,25 @@ namespace rockfill::cases::study
         all_ok        = all_ok && v.ok;
         std::printf("  %-24s %-7s %12.4g %12.4g %s%s\n",
                     v.name.c_str(),
-                    v.ok ? "ok" : "failed",
+                    variant_status(v).c_str(),
                     v.run_total,
                     v.error,
                     front[k] ? "*" : "",
                     k == st.ref_index ? " (reference)" : "");
         if (!v.ok)
           std::printf("      reason: %s\n", v.reason.c_str());
+        else if (!v.error_failure.empty())
+          std::printf("      error not computed: %s\n",
+                      v.error_failure.c_str());
       }
     std::fflush(stdout);
     std::cout << "rockfill study: results in " << out_dir
               << "/: study.csv study.json error_vs_time.png variants/\n";
+    if (st.status != "ok")
+      std::cout << "rockfill study: status " << st.status
+                << (st.stop_signal ? " (" + signal_name(st.stop_signal) + ")" :
+                                     std::string())
+                << "; study.json lists the failures\n";
     return all_ok;
   }
 } // namespace rockfill::cases::study

@@ -2,12 +2,18 @@
 // own, st.jobs at once, its output in a log file beside its folder.
 #include <cases/study/study_steps.h>
 
+#include <cases/run/stop_signals.h>
+
 #include <fcntl.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
+#include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -31,6 +37,9 @@ namespace rockfill::cases::study
       Clock::time_point start;
     };
 
+    /// Starts `args` with stdout and stderr to `log`, in a process group
+    /// of its own: a Ctrl-C at the terminal reaches the study only, which
+    /// forwards it once (a run stops at once on a second signal).
     pid_t
     spawn(const std::vector<std::string> &args, const std::string &log)
     {
@@ -43,12 +52,18 @@ namespace rockfill::cases::study
       posix_spawn_file_actions_addopen(
         &fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
       posix_spawn_file_actions_adddup2(&fa, 1, 2);
+      posix_spawnattr_t attr;
+      posix_spawnattr_init(&attr);
+      posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);
+      posix_spawnattr_setpgroup(&attr, 0);
       pid_t     pid = -1;
       const int rc =
-        posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ);
+        posix_spawn(&pid, argv[0], &fa, &attr, argv.data(), environ);
+      posix_spawnattr_destroy(&attr);
       posix_spawn_file_actions_destroy(&fa);
       if (rc != 0)
-        throw std::runtime_error("cannot start " + args[0]);
+        throw std::runtime_error("cannot start " + args[0] + ": " +
+                                 std::strerror(rc));
       return pid;
     }
 
@@ -138,20 +153,86 @@ namespace rockfill::cases::study
       {
       }
 
+      /// Runs them all, or until a stop signal (forwarded to the running
+      /// ones, which are waited for). On an exception the running ones are
+      /// stopped (SIGTERM) and waited for: no run outlives the study.
       void
       run()
       {
-        while (done_ < n_)
+        install_stop_handlers();
+        try
           {
-            while (next_ < n_ && running_.size() < st_.jobs)
-              start_next();
-            if (running_.empty())
-              continue; // every variant left was reused
-            wait_for_one();
+            run_until_done_or_stopped();
+          }
+        catch (...)
+          {
+            stop_running(SIGTERM);
+            throw;
+          }
+        if (stop_signal != 0)
+          {
+            st_.stop_signal = stop_signal;
+            stop_running(stop_signal);
           }
       }
 
     private:
+      void
+      run_until_done_or_stopped()
+      {
+        while (done_ < n_ && stop_signal == 0)
+          {
+            while (next_ < n_ && running_.size() < st_.jobs && stop_signal == 0)
+              start_next();
+            if (!running_.empty())
+              poll_children();
+          }
+      }
+
+      /// Reaps the variants that ended, else sleeps 10 ms (a stop signal
+      /// ends the sleep: nanosleep is never restarted).
+      void
+      poll_children()
+      {
+        bool any = false;
+        for (std::size_t k = 0; k < running_.size();)
+          {
+            int         raw = 0;
+            const pid_t pid = waitpid(running_[k].pid, &raw, WNOHANG);
+            if (pid == running_[k].pid ||
+                (pid < 0 && errno != EINTR)) // ECHILD: gone
+              {
+                finish(running_[k], pid < 0 ? -1 : raw);
+                running_.erase(running_.begin() + k);
+                any = true;
+              }
+            else
+              ++k;
+          }
+        if (!any)
+          {
+            const timespec ten_ms{0, 10'000'000};
+            nanosleep(&ten_ms, nullptr);
+          }
+      }
+
+      /// Sends `sig` to every running variant and waits for each.
+      void
+      stop_running(const int sig)
+      {
+        for (const auto &p : running_)
+          kill(p.pid, sig);
+        for (const auto &p : running_)
+          {
+            int raw = 0;
+            while (waitpid(p.pid, &raw, 0) < 0 && errno == EINTR)
+              {
+              }
+            finish(p, raw);
+          }
+        running_.clear();
+      }
+
       /// Starts the next variant, or reads it back (--reuse).
       void
       start_next()
@@ -179,6 +260,7 @@ namespace rockfill::cases::study
         running_.push_back({spawn(args, (logs / (v.folder + ".log")).string()),
                             next_,
                             Clock::now()});
+        v.started = true;
         ++next_;
       }
 
@@ -189,6 +271,7 @@ namespace rockfill::cases::study
       {
         v.exit_status = 0;
         v.reused      = true;
+        v.started     = true;
         ++done_;
         if (!quiet_)
           std::cout << "rockfill study: [" << done_ << "/" << n_
@@ -198,29 +281,15 @@ namespace rockfill::cases::study
       }
 
       void
-      wait_for_one()
-      {
-        int         raw = 0;
-        const pid_t pid = waitpid(-1, &raw, 0);
-        if (pid < 0)
-          throw std::runtime_error("waitpid failed");
-        const auto it =
-          std::find_if(running_.begin(), running_.end(), [&](const Process &p) {
-            return p.pid == pid;
-          });
-        if (it == running_.end())
-          return;
-        finish(*it, raw);
-        running_.erase(it);
-      }
-
-      void
       finish(const Process &p, const int raw)
       {
         Variant &v = st_.variants[p.variant];
         v.wall_clock =
           std::chrono::duration<double>(Clock::now() - p.start).count();
-        v.exit_status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+        v.exit_status = raw == -1 ? -1 : // not ours to wait for
+                          WIFEXITED(raw) ? WEXITSTATUS(raw) :
+                        WIFSIGNALED(raw) ? 128 + WTERMSIG(raw) :
+                                           -1;
         ++done_;
         if (!quiet_)
           std::cout << "rockfill study: [" << done_ << "/" << n_

@@ -22,15 +22,20 @@ namespace rockfill::cases::study
   struct Variant
   {
     std::string             name, folder;
-    std::vector<Assignment> overrides; ///< with the study file as origin
+    std::vector<Assignment> overrides;  ///< with the study file as origin
+    std::string scene_name, scene_type; ///< as `rockfill run` sees them
     // results
+    bool        started     = false; ///< run (or read back): not cut off
     int         exit_status = -1;
     bool        reused      = false; ///< read back (--reuse), not run
     bool        ok          = false;
+    std::string run_status; ///< its summary.json's status
     std::string reason;
     double      wall_clock = std::nan(""), run_total = std::nan("");
     std::map<std::string, double> errors; ///< measure -> value
     double error = std::nan("");          ///< the headline measure
+    /// why its error against the reference is missing (empty: computed)
+    std::string error_failure;
   };
 
   struct Study
@@ -46,7 +51,16 @@ namespace rockfill::cases::study
     std::vector<Assignment>  common;
     std::vector<Variant>     variants;
     std::size_t              ref_index = 0;
+    /// "ok", "failed" (a variant or its error failed) or "interrupted"
+    std::string status      = "ok";
+    int         stop_signal = 0; ///< the SIGINT/SIGTERM that stopped it
+    std::string reason;          ///< a runtime error that ended the study
   };
+
+  /// "ok", "failed", "interrupted" (its run stopped by a signal) or "not
+  /// run" (the study stopped before it) for study.csv and study.json.
+  std::string
+  variant_status(const Variant &v);
 
   // ---- study_file.cc ------------------------------------------------------
 
@@ -67,6 +81,9 @@ namespace rockfill::cases::study
   /// out_dir/variants/<folder>, st.jobs at once (logs and commands in
   /// out_dir/logs); `reuse`: a variant that the same command finished is
   /// read back instead. Sets each variant's exit status and wall-clock.
+  /// SIGINT/SIGTERM: forwarded to the running variants, which are waited
+  /// for; no further one starts; st.stop_signal is set. Any exception:
+  /// the running variants are stopped and waited for before it leaves.
   void
   run_variants(Study             &st,
                const std::string &exe,

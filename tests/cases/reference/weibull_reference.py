@@ -8,6 +8,11 @@ Kolmogorov-Smirnov statistic, and the exact KS distribution with the
 Marsaglia-Tsang-Wang matrix evaluated in exact rational arithmetic
 (fractions.Fraction), so no scaling or rounding is shared with the C++.
 
+For more than 200 values the C++ uses the asymptotic law (Kolmogorov's limit
+with Stephens' 1970 correction); here it is evaluated with the other series of
+Kolmogorov's law (the Jacobi theta form), not the alternating one of the C++,
+on a 20 000-value quasi-random sample that both sides build the same way.
+
 Run: python3 tests/cases/reference/weibull_reference.py
 """
 from fractions import Fraction
@@ -96,6 +101,51 @@ def ks_cdf_exact(n, d):
         e >>= 1
     return float(R[k - 1][k - 1] * math.factorial(n) / Fraction(n) ** n)
 
+
+def kolmogorov_theta(x):
+    """K(x) = sqrt(2 pi)/x sum_k exp(-(2k-1)^2 pi^2 / (8 x^2)), all terms."""
+    return math.sqrt(2 * math.pi) / x * sum(
+        math.exp(-(2 * k - 1) ** 2 * math.pi ** 2 / (8 * x * x)) for k in range(1, 400))
+
+
+def ks_p_stephens(n, d):
+    """P(D_n >= d) ~ 1 - K((sqrt(n) + 0.12 + 0.11/sqrt(n)) d)."""
+    return 1.0 - kolmogorov_theta((math.sqrt(n) + 0.12 + 0.11 / math.sqrt(n)) * d)
+
+
+def ks_critical_stephens(n, alpha):
+    lo, hi = 1e-6, 1.0
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        if ks_p_stephens(n, mid) > alpha:
+            lo = mid
+        else:
+            hi = mid
+    return 0.5 * (lo + hi)
+
+
+def big_sample(n=20000):
+    """u from the 64-bit LCG x <- 6364136223846793005 x + 1442695040888963407
+    (mod 2^64, x_0 = 2026), u = (x >> 11) / 2^53;
+    s = 5.33 (-ln(1-u))^(1/2.43) MPa (test_weibull.cc builds the same)."""
+    out, x = [], 2026
+    for _ in range(n):
+        x = (6364136223846793005 * x + 1442695040888963407) % 2 ** 64
+        u = (x >> 11) / 2.0 ** 53
+        out.append(5.33 * (-math.log(1.0 - u)) ** (1.0 / 2.43))
+    return out
+
+
+if __name__ == "__main__":
+    big = big_sample()
+    m_b, s0_b = regression(big)
+    d_b = ks_d(big, s0_b, m_b)
+    print("20000 values: regression m = %.10g  sigma0 = %.10g" % (m_b, s0_b))
+    print("  D = %.10g  p (Stephens) = %.10g" % (d_b, ks_p_stephens(20000, d_b)))
+    for a in (0.20, 0.10, 0.05):
+        print("  critical value alpha %.2f = %.10g" % (a, ks_critical_stephens(20000, a)))
+    for x in (0.5, 1.0, 1.3581, 1.6276):
+        print("K(%.4f) = %.12g" % (x, kolmogorov_theta(x)))
 
 if __name__ == "__main__":
     m_r, s0_r = regression(SAMPLE)

@@ -1,11 +1,18 @@
 // Weibull statistics and the KS test against independently computed
 // references (tests/cases/reference/weibull_reference.py) and tables.
+#include <tests/cases/cli_helpers.h>
+
 #include <cases/stats/weibull.h>
+
+#include <boost/property_tree/json_parser.hpp>
+#include <boost/property_tree/ptree.hpp>
 
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdint>
 #include <random>
+#include <sstream>
 
 using namespace rockfill::cases;
 
@@ -144,4 +151,170 @@ TEST_CASE("Weibull statistics refuse bad samples", "[weibull]")
   CHECK_THROWS(weibull_maximum_likelihood({1.0, 0.0, 3.0}));
   CHECK_THROWS(
     weibull_regression({2.0, 2.0, 2.0}, PlottingPosition::mean_rank));
+}
+
+namespace
+{
+  /// The 20 000 strengths of weibull_reference.py's big_sample() (MPa): a
+  /// 64-bit LCG, u = (x >> 11) / 2^53, s = 5.33 (-ln(1-u))^(1/2.43).
+  std::vector<double>
+  big_sample()
+  {
+    std::vector<double> s;
+    std::uint64_t       x = 2026;
+    for (int k = 0; k < 20000; ++k)
+      {
+        x              = 6364136223846793005ULL * x + 1442695040888963407ULL;
+        const double u = static_cast<double>(x >> 11) / 9007199254740992.0;
+        s.push_back(5.33 * std::pow(-std::log(1.0 - u), 1.0 / 2.43));
+      }
+    return s;
+  }
+
+  /// d with 1 - ks_cdf_asymptotic(n, d) = alpha (bisection)
+  double
+  asymptotic_critical_value(const unsigned n, const double alpha)
+  {
+    double lo = 0.0, hi = 1.0;
+    for (int it = 0; it < 100; ++it)
+      {
+        const double mid                                    = 0.5 * (lo + hi);
+        (1.0 - ks_cdf_asymptotic(n, mid) > alpha ? lo : hi) = mid;
+      }
+    return 0.5 * (lo + hi);
+  }
+} // namespace
+
+TEST_CASE("KS: the exact and the asymptotic law agree at the switch n",
+          "[weibull][ks]")
+{
+  const unsigned n = ks_exact_max_n;
+  CHECK(ks_method(n) == KsMethod::exact);
+  CHECK(ks_method(n + 1) == KsMethod::asymptotic);
+  // critical values within 0.3 % (measured: 0.21 % at alpha 0.20, 0.09 %
+  // at 0.10, 0.02 % at 0.05, 0.08 % at 0.01)
+  for (const double alpha : {0.20, 0.10, 0.05, 0.01})
+    {
+      INFO("alpha " << alpha);
+      CHECK(asymptotic_critical_value(n, alpha) ==
+            Approx(ks_critical_value(n, alpha)).epsilon(3e-3));
+    }
+  // p-values within 0.01 everywhere, 0.003 where p < 0.25 (measured
+  // 0.0086 and 0.0026)
+  for (double lambda = 0.3; lambda < 3.0; lambda += 0.01)
+    {
+      const double d  = lambda / std::sqrt(double(n));
+      const double pe = 1.0 - ks_cdf_exact(n, d),
+                   pa = 1.0 - ks_cdf_asymptotic(n, d);
+      INFO("d " << d << ": p exact " << pe << ", asymptotic " << pa);
+      CHECK(pa == Approx(pe).margin(pe < 0.25 ? 3e-3 : 1e-2));
+    }
+  // Massart's shortcut: beyond n d^2 = 18.72 the exact law is 1 (here the
+  // matrix would be of order ~260)
+  CHECK(ks_cdf_exact(n, 0.31) == 1.0);
+  CHECK(1.0 - ks_cdf_exact(n, 0.30) < 1e-13); // 1 to round-off there too
+}
+
+TEST_CASE("KS asymptotic law: Kolmogorov's series and Stephens' table",
+          "[weibull][ks]")
+{
+  // weibull_reference.py, by the Jacobi theta series of K(x)
+  CHECK(kolmogorov_cdf(0.5) == Approx(0.0360547563351).epsilon(1e-10));
+  CHECK(kolmogorov_cdf(1.0) == Approx(0.730000328323).epsilon(1e-10));
+  CHECK(kolmogorov_cdf(1.3581) == Approx(0.950000369568).epsilon(1e-10));
+  CHECK(kolmogorov_cdf(1.6276) == Approx(0.989998462667).epsilon(1e-10));
+  // Stephens (1970), Table 1A, case 0: D (sqrt(n) + 0.12 + 0.11/sqrt(n))
+  // at upper-tail 0.15, 0.10, 0.05, 0.025, 0.01 = 1.138, 1.224, 1.358,
+  // 1.480, 1.628 (three decimals)
+  const unsigned n = 5000;
+  const double   f = std::sqrt(double(n)) + 0.12 + 0.11 / std::sqrt(double(n));
+  const std::pair<double, double> table[] = {
+    {0.15, 1.138}, {0.10, 1.224}, {0.05, 1.358}, {0.025, 1.480}, {0.01, 1.628}};
+  for (const auto &[alpha, c] : table)
+    CHECK(ks_critical_value(n, alpha) * f == Approx(c).margin(6e-4));
+}
+
+TEST_CASE("20 000 values: the asymptotic KS law, against the reference",
+          "[weibull][ks]")
+{
+  const auto s = big_sample();
+  const auto r = weibull_report(s, PlottingPosition::mean_rank);
+  CHECK(r.ks_method == KsMethod::asymptotic);
+  // weibull_reference.py (the same sample)
+  CHECK(r.regression.m == Approx(2.424393923).epsilon(1e-8));
+  CHECK(r.regression.sigma0 == Approx(5.329418177).epsilon(1e-8));
+  CHECK(r.ks_d == Approx(0.006022469611).epsilon(1e-7));
+  CHECK(r.ks_p == Approx(0.4616302091).epsilon(1e-6));
+  CHECK(r.ks_critical[0] == Approx(0.007579009474).epsilon(1e-8));
+  CHECK(r.ks_critical[1] == Approx(0.008646526904).epsilon(1e-8));
+  CHECK(r.ks_critical[2] == Approx(0.009595013163).epsilon(1e-8));
+}
+
+TEST_CASE("weibull command: the KS method in the outputs; 20 000 values",
+          "[weibull][cli]")
+{
+  rockfill::testing::TempDir dir;
+  std::ostringstream         csv;
+  csv.precision(17);
+  csv << "sigma_f_Pa\n";
+  for (const double v : big_sample())
+    csv << v << "\n";
+  dir.write("big.csv", csv.str());
+  const auto r =
+    rockfill::testing::run_rockfill("weibull big.csv --output w", dir);
+  INFO(r.out << r.err);
+  REQUIRE(r.status == 0);
+  CHECK(r.out.find("KS distribution: asymptotic") != std::string::npos);
+  boost::property_tree::ptree j;
+  boost::property_tree::read_json(dir / "w/weibull.json", j);
+  CHECK(j.get<std::string>("kolmogorov_smirnov.distribution")
+          .rfind("asymptotic", 0) == 0);
+  // weibull_reference.py
+  CHECK(j.get<double>("kolmogorov_smirnov.p_value") ==
+        Approx(0.4616302091).epsilon(1e-6));
+  boost::property_tree::read_json(dir / "w/summary.json", j);
+  CHECK(j.get<std::string>("status") == "ok");
+  CHECK(j.get<std::string>("scene.type") == "weibull");
+}
+
+TEST_CASE("weibull command: the output folder check of run", "[weibull][cli]")
+{
+  namespace fs = std::filesystem;
+  rockfill::testing::TempDir dir;
+  std::string                csv = "sigma_f_Pa\n";
+  for (const double v : sample)
+    csv += std::to_string(v) + "\n";
+  dir.write("s.csv", csv);
+  dir.write("t.csv", csv);
+  using rockfill::testing::run_rockfill;
+  // --output naming a file: bad input, the file untouched
+  dir.write("file", "mine\n");
+  auto r = run_rockfill("weibull s.csv --output file", dir);
+  CHECK(r.status == 2);
+  CHECK(r.err.find("rockfill: error: output folder 'file' exists and is not "
+                   "a folder") == 0);
+  CHECK(rockfill::testing::slurp(dir / "file") == "mine\n");
+  // the same CSV again into its folder: replaced; exact KS at n = 30
+  r = run_rockfill("weibull s.csv --output w", dir);
+  REQUIRE(r.status == 0);
+  CHECK(r.out.find("KS distribution: exact") != std::string::npos);
+  r = run_rockfill("weibull s.csv --output w", dir);
+  CHECK(r.status == 0);
+  // another CSV's results, or a folder with foreign files: refused
+  r = run_rockfill("weibull t.csv --output w", dir);
+  CHECK(r.status == 2);
+  CHECK(r.err.find("holds the results of scene 's' (type weibull)") !=
+        std::string::npos);
+  fs::create_directory(dir / "other");
+  dir.write("other/notes.txt", "keep\n");
+  r = run_rockfill("weibull s.csv --output other", dir);
+  CHECK(r.status == 2);
+  CHECK(r.err.find("holds files but no summary.json") != std::string::npos);
+  CHECK_FALSE(fs::exists(dir / "other/weibull.json"));
+  // --force: written (foreign files that are no results stay)
+  r = run_rockfill("weibull t.csv --output w --force", dir);
+  CHECK(r.status == 0);
+  r = run_rockfill("weibull s.csv --output other --force", dir);
+  CHECK(r.status == 0);
+  CHECK(fs::exists(dir / "other/notes.txt"));
 }

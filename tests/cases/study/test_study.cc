@@ -10,9 +10,16 @@
 
 #include <catch2/catch.hpp>
 
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <string>
+#include <thread>
 #include <vector>
 
 using namespace rockfill::testing;
@@ -372,4 +379,218 @@ TEST_CASE("study --reuse: variants finished by the same command are read "
   const auto r4 = run_rockfill("study study.prm --output out --quiet", dir);
   REQUIRE(r4.status == 0);
   CHECK(fs::last_write_time(ref_summary) != ref_time);
+}
+
+TEST_CASE("study: a variant name that would leave variants/ is refused at "
+          "input",
+          "[study][bad-input]")
+{
+  TempDir dir;
+  dir.write("column.txt", column_packing);
+  dir.write("column.prm", column_scene);
+  std::string s = column_study;
+  s.replace(s.find("variant sf 0.2"), 14, "variant ..");
+  s.replace(s.find("variant sf 0.5"), 14, "variant a/b");
+  s.replace(s.find("variant sf 1"), 12, "variant x\x01y");
+  dir.write("bad.prm", s);
+  const auto r = run_rockfill("study bad.prm --output out", dir);
+  INFO("stderr: " << r.err);
+  CHECK(r.status == 2);
+  // all three at once, each with the study file and line
+  CHECK(r.err.find("bad.prm:10: variant name '..' starts with '.'") !=
+        std::string::npos);
+  CHECK(r.err.find("bad.prm:13: variant name 'a/b' contains '/'") !=
+        std::string::npos);
+  CHECK(r.err.find("variant name 'x\\x01y' contains a control character "
+                   "(code 1)") != std::string::npos);
+  CHECK(r.err.find("allowed: printable characters except '/'") !=
+        std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(dir / "out"));
+  CHECK_FALSE(std::filesystem::exists(dir / "variants"));
+}
+
+TEST_CASE("study: variants that cannot start are all reported before any "
+          "runs",
+          "[study][bad-input]")
+{
+  TempDir dir;
+  dir.write("column.txt", column_packing);
+  dir.write("column.prm", column_scene);
+  // a time step 6x above the critical one is refused by `rockfill run`
+  // while it builds the scene (prepare), not by the parameter checks
+  std::string s = column_study;
+  s.replace(s.find("safety factor = 0.5"),
+            19,
+            "time step = 1e-3\n  set integration/safety factor = 0.5");
+  s.replace(s.find("safety factor = 1\n"),
+            18,
+            "time step = 1e-3\n  set integration/safety factor = 1\n");
+  dir.write("bad.prm", s);
+  const auto r = run_rockfill("study bad.prm --output out", dir);
+  INFO("stderr: " << r.err);
+  CHECK(r.status == 2);
+  CHECK(r.err.find("variant 'sf 0.5': integration/time step") !=
+        std::string::npos);
+  CHECK(r.err.find("variant 'sf 1': integration/time step") !=
+        std::string::npos);
+  CHECK(r.err.find("variant 'sf 0.05'") == std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(dir / "out"));
+}
+
+TEST_CASE("study: a metric that cannot be computed fails the study (exit 1) "
+          "and study.json names the variant and the metric",
+          "[study]")
+{
+  TempDir dir;
+  dir.write("column.txt", column_packing);
+  dir.write("column.prm", column_scene);
+  std::string s = column_study_of({"0.05", "1"});
+  s.replace(s.find("end\n"),
+            4,
+            "  set metric  = scalars\n  set scalars = results/no_such_key\n"
+            "end\n");
+  dir.write("study.prm", s);
+  const auto r = run_rockfill("study study.prm --output out --quiet", dir);
+  INFO(r.out << r.err);
+  CHECK(r.status == 1);
+  boost::property_tree::ptree j;
+  boost::property_tree::read_json(dir / "out/study.json", j);
+  CHECK(j.get<std::string>("status") == "failed");
+  const auto failures = j.get_child("failures");
+  CHECK(failures.size() == 2);
+  const std::string first = failures.begin()->second.data();
+  CHECK(first.find("variant 'sf 0.05': error not computed: metric scalars: "
+                   "scalar 'results/no_such_key'") != std::string::npos);
+  for (const auto &[key, v] : j.get_child("variants"))
+    {
+      CHECK(v.get<std::string>("status") == "ok"); // the runs were fine
+      CHECK(v.get<std::string>("error_status") == "failed");
+      CHECK(v.get<std::string>("error_reason").find("results/no_such_key") !=
+            std::string::npos);
+    }
+}
+
+TEST_CASE("study: a runtime failure (logs/ is a file) exits 1 with the "
+          "reason, not an abort",
+          "[study]")
+{
+  TempDir dir;
+  dir.write("column.txt", column_packing);
+  dir.write("column.prm", column_scene);
+  dir.write("study.prm", column_study_of({"0.05", "1"}));
+  std::filesystem::create_directory(dir / "out");
+  dir.write("out/logs", "not a folder\n");
+  const auto r = run_rockfill("study study.prm --output out --quiet", dir);
+  INFO(r.out << r.err);
+  CHECK(r.status == 1);
+  CHECK(r.err.rfind("rockfill: error: study stopped: ", 0) == 0);
+  boost::property_tree::ptree j;
+  boost::property_tree::read_json(dir / "out/study.json", j);
+  CHECK(j.get<std::string>("status") == "failed");
+  CHECK(j.get<std::string>("reason").find("logs") != std::string::npos);
+}
+
+namespace
+{
+  /// The pids of the processes in folder `cwd` whose command line holds
+  /// `text`.
+  std::vector<int>
+  processes_with(const std::string &cwd, const std::string &text)
+  {
+    std::vector<int> pids;
+    for (const auto &e : std::filesystem::directory_iterator("/proc"))
+      {
+        const std::string name = e.path().filename().string();
+        if (name.find_first_not_of("0123456789") != std::string::npos)
+          continue;
+        std::string cmd = slurp(e.path().string() + "/cmdline");
+        for (auto &c : cmd)
+          c = c == '\0' ? ' ' : c;
+        std::error_code ec;
+        const auto where = std::filesystem::read_symlink(e.path() / "cwd", ec);
+        if (!ec && where == std::filesystem::path(cwd) &&
+            cmd.find(text) != std::string::npos)
+          pids.push_back(std::stoi(name));
+      }
+    return pids;
+  }
+
+  /// Starts `rockfill ARGS...` in `cwd` (stdout, stderr to files there).
+  pid_t
+  start_rockfill(const TempDir &cwd, std::vector<std::string> args)
+  {
+    args.insert(args.begin(), ROCKFILL_EXECUTABLE);
+    std::vector<char *> argv;
+    for (auto &a : args)
+      argv.push_back(a.data());
+    argv.push_back(nullptr);
+    const pid_t pid = fork();
+    if (pid == 0)
+      {
+        if (chdir(cwd.path().c_str()) != 0)
+          _exit(127);
+        const int out = open(".stdout", O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        dup2(out, 1);
+        dup2(out, 2);
+        execv(argv[0], argv.data());
+        _exit(127);
+      }
+    return pid;
+  }
+} // namespace
+
+TEST_CASE("study: SIGTERM is forwarded to the running variants, which are "
+          "waited for; study.json says interrupted",
+          "[study][signal]")
+{
+  namespace fs = std::filesystem;
+  TempDir dir;
+  dir.write("column.txt", column_packing);
+  // a compression of ~minutes: the variants are still running when the
+  // signal comes
+  std::string slow = column_scene;
+  slow.replace(slow.find("set velocity     = 0.05"),
+               23,
+               "set velocity     = 1e-5");
+  slow.replace(slow.find("set max duration = 0.2"),
+               22,
+               "set max duration = 1000");
+  dir.write("column.prm", slow);
+  std::string s = column_study_of({"0.05", "0.2", "1"});
+  s.replace(s.find("end\n"), 4, "  set parallel jobs = 2\nend\n");
+  dir.write("study.prm", s);
+  const pid_t study =
+    start_rockfill(dir, {"study", "study.prm", "--output", "out", "--quiet"});
+  REQUIRE(study > 0);
+  // both running variants have started their runs (summary.json "running")
+  const auto t0 = std::chrono::steady_clock::now();
+  while ((!fs::exists(dir / "out/variants/sf_0.05/summary.json") ||
+          !fs::exists(dir / "out/variants/sf_0.2/summary.json")) &&
+         std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60))
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  const std::string variants = "out/variants/sf_";
+  CHECK(processes_with(dir.path(), variants).size() == 2);
+  kill(study, SIGTERM);
+  int raw = 0;
+  REQUIRE(waitpid(study, &raw, 0) == study);
+  INFO(slurp(dir / ".stdout"));
+  // the exit status of `rockfill run` stopped by SIGTERM: 128 + 15
+  REQUIRE(WIFEXITED(raw));
+  CHECK(WEXITSTATUS(raw) == 128 + SIGTERM);
+  // no variant outlives the study
+  CHECK(processes_with(dir.path(), variants).empty());
+  boost::property_tree::ptree j;
+  boost::property_tree::read_json(dir / "out/study.json", j);
+  CHECK(j.get<std::string>("status") == "interrupted");
+  CHECK(j.get<std::string>("stopped_by") == "SIGTERM");
+  std::vector<std::string> status;
+  for (const auto &[key, v] : j.get_child("variants"))
+    status.push_back(v.get<std::string>("status"));
+  CHECK(status ==
+        std::vector<std::string>{"interrupted", "interrupted", "not run"});
+  const auto csv = CsvData::read(dir / "out/study.csv");
+  CHECK(csv.rows.size() == 3);
+  // each stopped run wrote its own summary: interrupted
+  boost::property_tree::read_json(dir / "out/variants/sf_0.2/summary.json", j);
+  CHECK(j.get<std::string>("status") == "interrupted");
 }
