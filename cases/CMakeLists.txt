@@ -56,6 +56,7 @@ add_library(rockfill_scenes STATIC
   scenes/oedometer/oedometer_scene.cc
   scenes/oedometer/rigid_cell.cc
   scenes/oedometer/specimen.cc
+  scenes/oedometer/specimen_reader.cc
 )
 target_link_libraries(rockfill_scenes PUBLIC rockfill_cases_core)
 

@@ -7,6 +7,7 @@
 #include <cases/input/input_error.h>
 
 #include <dem/core/parallel.h>
+#include <dem/io/text_input.h>
 
 #include <CLI/CLI.hpp>
 
@@ -231,9 +232,9 @@ namespace rockfill::cases
     double
     seconds_option(const std::string &v, ErrorList &errors)
     {
-      char        *end = nullptr;
-      const double x   = std::strtod(v.c_str(), &end);
-      if (v.empty() || *end != '\0' || !(x > 0.0) || !std::isfinite(x))
+      // strict: one finite decimal number (no hex, inf, blanks or junk)
+      const double x = dem::parse_finite(v).value_or(0.0);
+      if (!(x > 0.0))
         errors.add("--checkpoint-every = '" + v +
                    "': allowed: a number of wall-clock seconds > 0");
       return x;
@@ -247,9 +248,12 @@ namespace rockfill::cases
                  const long         hi,
                  ErrorList         &errors)
     {
-      char      *end = nullptr;
-      const long n   = std::strtol(v.c_str(), &end, 10);
-      if (v.empty() || *end != '\0' || n < lo || n > hi)
+      // decimal digits only: no sign, blanks, exponent or hex
+      const auto parsed = dem::parse_count(v);
+      const long n = parsed && *parsed <= static_cast<unsigned long long>(hi) ?
+                       static_cast<long>(*parsed) :
+                       lo - 1;
+      if (n < lo || n > hi)
         errors.add(name + " = '" + v + "': allowed: a whole number from " +
                    std::to_string(lo) + " to " + std::to_string(hi));
       return n;

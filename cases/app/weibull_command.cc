@@ -48,11 +48,7 @@ namespace rockfill::cases
           throw InputError(where + ": the row has no value in column '" +
                            column + "'");
         const std::string &cell = f.rows[r][idx];
-        char              *end  = nullptr;
-        const double       v    = std::strtod(cell.c_str(), &end);
-        if (cell.empty() || *end != '\0' || !std::isfinite(v))
-          throw InputError(where + ": '" + cell + "' in column '" + column +
-                           "' is not a finite number");
+        const double       v    = f.number(r, idx); // strict: no hex, no inf
         if (!(v > 0.0))
           throw InputError(where + ": '" + cell + "' in column '" + column +
                            "' is not positive (strengths must be > 0)");

@@ -10,6 +10,7 @@
 
 #include <map>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -58,6 +59,43 @@ namespace rockfill::cases
       return value; // std::string
   }
 
+  /// A parameter's text that its pattern matched but that is no sound
+  /// value: the message says why ("'inf' is not a finite number").
+  class ParameterValueError : public std::invalid_argument
+  {
+  public:
+    using std::invalid_argument::invalid_argument;
+  };
+
+  /// Throws ParameterValueError unless `text` is one finite decimal number
+  /// (dem::parse_finite after trimming blanks): deal.II's patterns take
+  /// "inf", "nan" or hex where a C library reads them.
+  void
+  check_number_text(const std::string &text);
+
+  /// The same for each item of a comma-separated list.
+  void
+  check_list_text(const std::string &text);
+
+  /// The same for each key and value of a "k:v, k:v" map, and no key twice
+  /// (a map keeps one of two points silently).
+  void
+  check_map_text(const std::string &text);
+
+  /// The checks of check_*_text() for a field of type T (none for text,
+  /// flags and whole numbers, which deal.II's patterns read strictly).
+  template <class T>
+  void
+  check_value_text(const std::string &text)
+  {
+    if constexpr (std::is_floating_point_v<T>)
+      check_number_text(text);
+    else if constexpr (std::is_same_v<T, std::vector<double>>)
+      check_list_text(text);
+    else if constexpr (std::is_same_v<T, std::map<double, double>>)
+      check_map_text(text);
+  }
+
   /**
    * @brief Declares `name` in the current subsection of `prm`, its default
    * the current value of `field`, and binds it: `field` takes every value
@@ -75,6 +113,7 @@ namespace rockfill::cases
     prm.declare_entry(name, parameter_text(field), pattern, documentation);
     std::shared_ptr<const dealii::Patterns::PatternBase> p = pattern.clone();
     prm.add_action(name, [&field, p](const std::string &value) {
+      check_value_text<T>(value);
       field = dealii::Patterns::Tools::Convert<T>::to_value(value, *p);
     });
   }
@@ -90,6 +129,7 @@ namespace rockfill::cases
   {
     std::shared_ptr<const dealii::Patterns::PatternBase> p = pattern.clone();
     prm.add_action(name, [&field, p](const std::string &value) {
+      check_value_text<T>(value);
       field = dealii::Patterns::Tools::Convert<T>::to_value(value, *p);
     });
   }

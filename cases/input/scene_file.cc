@@ -2,6 +2,10 @@
 // parameters with one line per error.
 #include <cases/input/scene_file.h>
 
+#include <cases/input/parameter_binding.h>
+
+#include <dem/io/text_input.h>
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -94,12 +98,17 @@ namespace rockfill::cases
     std::string
     scene_file_text(const std::string &path)
     {
-      std::ifstream in(path, std::ios::binary);
-      if (!in)
-        throw InputError("scene file '" + path + "' cannot be opened");
-      std::stringstream buffer;
-      buffer << in.rdbuf();
-      const std::string text = buffer.str();
+      // a FIFO or device is refused before it is opened (it would block or
+      // never end); a UTF-8 byte-order mark, as some editors write, is dropped
+      std::string text;
+      try
+        {
+          text = dem::read_text_file(path, "scene file");
+        }
+      catch (const dem::InputFileError &e)
+        {
+          throw InputError(e.what());
+        }
       if (looks_binary(text))
         throw InputError("scene file '" + path +
                          "' is not a text file (it holds control characters)");
@@ -365,6 +374,13 @@ namespace rockfill::cases
         try
           {
             prm.set(a.name, a.value);
+          }
+        catch (const ParameterValueError &e)
+          {
+            // the pattern matched, the value is no sound number: say why
+            errors.push_back(a.origin + ": parameter '" + a.path() + "' = '" +
+                             a.value + "' is not allowed; allowed: " +
+                             entry->second + " (" + e.what() + ")");
           }
         catch (const std::exception &)
           {

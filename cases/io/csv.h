@@ -59,7 +59,9 @@ namespace rockfill::cases
    * quotes doubled and line ends inside), a UTF-8 byte-order mark, LF or
    * CRLF line ends, blanks around unquoted fields; blank lines are
    * skipped. Throws InputError naming the file (and the line) for a file
-   * that cannot be opened, is empty, is not text, or has a malformed quote.
+   * that is not a regular file (a FIFO, a device), cannot be opened, is
+   * empty, is not text, has a malformed quote, has no header row (a number
+   * in it) or two columns of one name.
    */
   struct CsvFile
   {
@@ -75,6 +77,12 @@ namespace rockfill::cases
     /// "FILE:LINE" of row r.
     std::string
     where(std::size_t r) const;
+
+    /// The value of row r, column c: one finite decimal number (no hex, no
+    /// inf or nan, no trailing text; dem::parse_finite), or InputError
+    /// "FILE:LINE: 'CELL' in column 'NAME' is not a finite number".
+    double
+    number(std::size_t r, std::size_t c) const;
   };
 
   CsvFile

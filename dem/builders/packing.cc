@@ -1,9 +1,9 @@
 // Packing files and random sequential placement of disks.
 #include <dem/builders/packing.h>
+#include <dem/io/text_input.h>
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <random>
 #include <sstream>
@@ -11,15 +11,100 @@
 
 namespace rockfill::dem
 {
+  namespace
+  {
+    /// Reading a packing file: the problems of every line are collected
+    /// and reported together (at most `max_errors` of them).
+    struct PackingReader
+    {
+      static constexpr std::size_t max_errors = 20;
+      const std::string           &path;
+      std::vector<std::string>     errors;
+      std::size_t                  n_errors = 0;
+
+      void
+      error(const unsigned line_no, const std::string &what)
+      {
+        if (++n_errors <= max_errors)
+          errors.push_back(path + ":" + std::to_string(line_no) + ": " + what);
+      }
+
+      void
+      header_line(Packing<2> &p, const std::string &text, unsigned line_no)
+      {
+        std::istringstream h(text);
+        std::string        key, rest;
+        if (!(h >> key))
+          return;
+        std::getline(h, rest);
+        const auto b  = rest.find_first_not_of(" \t\r");
+        const auto e  = rest.find_last_not_of(" \t\r");
+        p.header[key] = b == std::string::npos ? "" : rest.substr(b, e - b + 1);
+        p.header_line[key] = line_no;
+      }
+
+      void
+      disk_line(Packing<2> &p, const std::string &line, unsigned line_no)
+      {
+        std::istringstream  s(line);
+        std::vector<double> v;
+        std::string         tok;
+        bool                ok = true;
+        while (s >> tok)
+          if (const auto x = parse_finite(tok))
+            v.push_back(*x);
+          else
+            {
+              error(line_no, "'" + tok + "' is not a finite number");
+              ok = false;
+            }
+        if (!ok)
+          return;
+        if (v.size() != 3)
+          return error(line_no,
+                       "expected 3 columns 'x y r', found " +
+                         std::to_string(v.size()));
+        if (!(v[2] > 0.0))
+          return error(line_no, "radius " + tok + " must be > 0");
+        p.centres.emplace_back(v[0], v[1]);
+        p.radii.push_back(v[2]);
+      }
+
+      void
+      throw_if_any() const
+      {
+        if (errors.empty())
+          return;
+        std::string all;
+        for (const auto &e : errors)
+          all += (all.empty() ? "" : "\n") + e;
+        if (n_errors > max_errors)
+          all += "\n" + path + ": " + std::to_string(n_errors - max_errors) +
+                 " more problem(s) not shown";
+        throw PackingError(all);
+      }
+    };
+  } // namespace
+
   Packing<2>
   read_packing_file(const std::string &path)
   {
-    std::ifstream in(path);
-    if (!in)
-      throw PackingError("packing file '" + path + "' cannot be opened");
-    Packing<2>  p;
-    std::string line;
-    unsigned    line_no = 0;
+    std::string text;
+    try
+      {
+        // a FIFO or device is refused before it is opened; a byte-order
+        // mark is dropped
+        text = read_text_file(path, "packing file");
+      }
+    catch (const InputFileError &e)
+      {
+        throw PackingError(e.what());
+      }
+    std::istringstream in(text);
+    Packing<2>         p;
+    PackingReader      reader{path, {}};
+    std::string        line;
+    unsigned           line_no = 0;
     while (std::getline(in, line))
       {
         ++line_no;
@@ -27,39 +112,11 @@ namespace rockfill::dem
         if (first == std::string::npos)
           continue;
         if (line[first] == '#')
-          {
-            std::istringstream h(line.substr(first + 1));
-            std::string        key, rest;
-            if (h >> key)
-              {
-                std::getline(h, rest);
-                const auto b  = rest.find_first_not_of(" \t");
-                p.header[key] = b == std::string::npos ? "" : rest.substr(b);
-              }
-            continue;
-          }
-        std::istringstream  s(line);
-        std::vector<double> v;
-        std::string         tok;
-        while (s >> tok)
-          {
-            char        *end = nullptr;
-            const double x   = std::strtod(tok.c_str(), &end);
-            if (end == tok.c_str() || *end != '\0' || !std::isfinite(x))
-              throw PackingError(path + ":" + std::to_string(line_no) + ": '" +
-                                 tok + "' is not a finite number");
-            v.push_back(x);
-          }
-        if (v.size() != 3)
-          throw PackingError(path + ":" + std::to_string(line_no) +
-                             ": expected 3 columns 'x y r', found " +
-                             std::to_string(v.size()));
-        if (!(v[2] > 0.0))
-          throw PackingError(path + ":" + std::to_string(line_no) +
-                             ": radius " + tok + " must be > 0");
-        p.centres.emplace_back(v[0], v[1]);
-        p.radii.push_back(v[2]);
+          reader.header_line(p, line.substr(first + 1), line_no);
+        else
+          reader.disk_line(p, line, line_no);
       }
+    reader.throw_if_any();
     if (p.radii.empty())
       throw PackingError("packing file '" + path + "' holds no disk");
     return p;

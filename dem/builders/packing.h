@@ -27,13 +27,18 @@ namespace rockfill::dem
     std::vector<double>   radii;
     /// `# key value...` header lines, e.g. top_wall
     std::map<std::string, std::string> header;
+    /// the line of each header key (for messages naming FILE:LINE)
+    std::map<std::string, unsigned> header_line;
   };
 
   /**
    * @brief Reads a packing file: one disk per line, "x y r" in metres;
    * lines starting with '#' are comments, "# key value" ones are kept in
-   * the header. Throws PackingError naming the file and line of any bad
-   * entry (wrong column count, non-numeric, non-finite or r <= 0).
+   * the header (the last line of a key counts). Throws PackingError naming the
+   * file and line of every bad entry, one per message line (wrong column
+   * count, not a finite decimal number, r <= 0), or the file itself if it is
+   * not a regular file (a FIFO, a device). A UTF-8 byte-order mark is
+   * accepted.
    */
   Packing<2>
   read_packing_file(const std::string &path);

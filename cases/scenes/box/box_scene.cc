@@ -5,6 +5,7 @@
 #include <cases/input/input_error.h>
 
 #include <dem/builders/packing.h>
+#include <dem/io/text_input.h>
 
 #include <algorithm>
 #include <cmath>
@@ -36,6 +37,23 @@ namespace rockfill::cases
               << width << "] x [0, " << height << "] m";
           throw InputError(msg.str());
         }
+    }
+
+    /// The box height a packing file's `# top_wall H` header gives: one
+    /// finite decimal number in box/height's range (0, 1000] m; a NaN or an
+    /// absurd height would reach every stress of the run.
+    double
+    top_wall_height(const std::string &path, const dem::Packing<2> &pack)
+    {
+      const std::string &text = pack.header.at("top_wall");
+      const auto         h    = dem::parse_finite(text);
+      if (h && *h > 0.0 && *h <= 1e3)
+        return *h;
+      throw InputError("packing: " + path + ":" +
+                       std::to_string(pack.header_line.at("top_wall")) +
+                       ": '# top_wall " + text + "' is not allowed; allowed: " +
+                       "one number, the box height in m, 0 < top_wall <= 1000 "
+                       "(box/height's range)");
     }
 
     /// When the next history row is due: rows evenly over the stage's
@@ -123,7 +141,7 @@ namespace rockfill::cases
                 if (it == pack.header.end())
                   throw InputError("box/height = 0 but packing file '" + path +
                                    "' has no '# top_wall' header");
-                height = std::stod(it->second);
+                height = top_wall_height(path, pack);
               }
           }
         else
@@ -140,7 +158,12 @@ namespace rockfill::cases
       }
     catch (const dem::PackingError &e)
       {
-        throw InputError(std::string("packing: ") + e.what());
+        // one line per problem of the file
+        std::vector<std::string> lines;
+        std::istringstream       text(e.what());
+        for (std::string l; std::getline(text, l);)
+          lines.push_back("packing: " + l);
+        throw InputError(lines);
       }
     p_.box.height = height;
     return pack;
@@ -149,11 +172,29 @@ namespace rockfill::cases
   void
   BoxScene::add_disks(const dem::Packing<2> &pack)
   {
+    // every disk outside the box is named (the first 20), not only the first
+    std::vector<std::string> outside;
+    std::size_t              n_outside = 0;
+    for (std::size_t i = 0; i < pack.radii.size(); ++i)
+      try
+        {
+          check_inside_box(
+            i, pack.centres[i], pack.radii[i], p_.box.width, p_.box.height);
+        }
+      catch (const InputError &e)
+        {
+          if (++n_outside <= 20)
+            outside.push_back(e.what());
+        }
+    if (n_outside > 20)
+      outside.push_back("packing: " + std::to_string(n_outside - 20) +
+                        " more disk(s) outside the box not shown");
+    if (!outside.empty())
+      throw InputError(outside);
     for (std::size_t i = 0; i < pack.radii.size(); ++i)
       {
         const auto  &c = pack.centres[i];
         const double r = pack.radii[i];
-        check_inside_box(i, c, r, p_.box.width, p_.box.height);
         if (!p_.grains.enabled)
           {
             sim_.particles.add_disk(c, r, p_.packing.density);

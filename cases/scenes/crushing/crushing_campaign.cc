@@ -7,6 +7,8 @@
 #include <cases/scenes/crushing/crushing_campaign_outputs.h>
 #include <cases/scenes/crushing/crushing_campaign_plots.h>
 
+#include <dem/io/text_input.h>
+
 #include <chrono>
 #include <memory>
 #include <stdexcept>
@@ -25,6 +27,26 @@ namespace rockfill::cases
       return std::chrono::duration<double>(Clock::now() - t0).count();
     }
 
+    /// "d_min-d_max" (or "d_min:d_max") as two strict numbers: every
+    /// separator is tried, so that "1e-3-2e-3" reads as 1e-3 and 2e-3.
+    bool
+    split_size_class(const std::string &item, SizeClass &c)
+    {
+      for (auto sep = item.find_first_of("-:", 1); sep != std::string::npos;
+           sep      = item.find_first_of("-:", sep + 1))
+        {
+               const auto lo = dem::parse_finite(item.substr(0, sep));
+               const auto hi = dem::parse_finite(item.substr(sep + 1));
+               if (lo && hi)
+            {
+                   c.d_min = *lo;
+                   c.d_max = *hi;
+                   return true;
+            }
+        }
+      return false;
+    }
+
     /// The size classes of campaign/size classes ('d_min-d_max' in m).
     std::vector<SizeClass>
     parse_size_classes(const std::vector<std::string> &items, ErrorList &errors)
@@ -36,26 +58,22 @@ namespace rockfill::cases
                      e = item.find_last_not_of(" \t");
           if (b == std::string::npos)
             continue;
-          item            = item.substr(b, e - b + 1);
-          const auto dash = item.find_first_of("-:", 1);
-          SizeClass  c;
-          try
-            {
-              if (dash == std::string::npos)
-                throw std::invalid_argument(item);
-              std::size_t used = 0;
-              c.d_min          = std::stod(item.substr(0, dash), &used);
-              c.d_max          = std::stod(item.substr(dash + 1));
-            }
-          catch (const std::exception &)
+          item = item.substr(b, e - b + 1);
+          SizeClass c;
+          if (!split_size_class(item, c))
             {
               errors.add("campaign/size classes: '" + item +
-                         "' is not 'd_min-d_max' in metres");
+                         "' is not 'd_min-d_max' in metres (two finite "
+                         "decimal numbers)");
               continue;
             }
+          // the grains are built as grain/diameter is: 1e-4 .. 10 m
           if (!(c.d_min > 0.0) || !(c.d_max >= c.d_min))
             errors.add("campaign/size classes: '" + item +
                        "' needs 0 < d_min <= d_max");
+          else if (c.d_min < 1e-4 || c.d_max > 10.0)
+            errors.add("campaign/size classes: '" + item +
+                       "' is outside 1e-4 .. 10 m (grain/diameter's range)");
           classes.push_back(c);
         }
       return classes;
