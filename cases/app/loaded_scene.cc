@@ -15,9 +15,7 @@ namespace rockfill::cases
     std::vector<Assignment> a;
     if (!scene_file.empty())
       {
-        if (!std::filesystem::is_regular_file(scene_file))
-          throw InputError("scene file '" + scene_file +
-                           "' does not exist or is not a file");
+        // read_scene_file names a missing file, a FIFO, a device
         a = read_scene_file(scene_file);
       }
     for (const auto &text : sets)

@@ -9,6 +9,8 @@
 #include <cases/input/scene_file.h>
 #include <cases/scenes/registry.h>
 
+#include <dem/io/text_input.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cstdlib>
@@ -418,9 +420,15 @@ namespace rockfill::cases::study
   Study
   read_study(const std::string &path, const std::string &base_override)
   {
-    if (!fs::is_regular_file(path))
-      throw InputError("study file '" + path +
-                       "' does not exist or is not a file");
+    try
+      {
+        // a FIFO or device is refused before it is opened
+        dem::require_regular_file(path, "study file");
+      }
+    catch (const dem::InputFileError &e)
+      {
+        throw InputError(e.what());
+      }
     const auto all = read_scene_file(path);
     Study      st;
     st.file      = path;

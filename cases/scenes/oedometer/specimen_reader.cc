@@ -320,7 +320,8 @@ namespace rockfill::cases
           off.push_back(o);
           rad.push_back(rm);
         }
-      if (!ok)
+      // a bad density is reported already; the body cannot be built
+      if (!ok || !(sp.density >= 1.0 && sp.density <= 1e5))
         return nm;
       sp.sim.particles.add_body_state(x, q, v, w, off, rad, sp.density);
       sp.body_grain.push_back(*g);
@@ -357,13 +358,14 @@ namespace rockfill::cases
                                "] m (half a radius of overlap allowed)");
                 break;
               }
-            if (!(p.mv[m].norm() <= max_speed))
+            // hypot: 1e300 m/s is said as such, not as an overflow to inf
+            const double speed = std::hypot(p.mv[m].x(), p.mv[m].y());
+            if (!(speed <= max_speed))
               {
                 r.problem_at(lines[b],
                              "body " + std::to_string(b) + " moves at " +
-                               text(p.mv[m].norm()) +
-                               " m/s; allowed: at most " + text(max_speed) +
-                               " m/s");
+                               text(speed) + " m/s; allowed: at most " +
+                               text(max_speed) + " m/s");
                 break;
               }
           }

@@ -75,7 +75,7 @@ namespace
       std::pair<std::string, std::function<void(const std::string &)>>>
       all = {
         {"scene file", [](const std::string &p) { read_scene_file(p); }},
-        {"study file", [](const std::string &p) { read_study(p, ""); }},
+        {"study file", [](const std::string &p) { study::read_study(p, ""); }},
         {"CSV file", [](const std::string &p) { read_csv(p); }},
         {"packing file",
          [](const std::string &p) { dem::read_packing_file(p); }},
@@ -102,14 +102,10 @@ TEST_CASE("input files: every reader refuses a FIFO and /dev/zero at once",
       const auto m = message_of([&, r = read] { r(fifo); }, fifo);
       CHECK_THAT(m,
                  Catch::Contains("is a FIFO (named pipe), not a regular file"));
-      if (what != "study file") // the study names its own file kind
-        CHECK_THAT(m, Catch::Contains(what + " '" + fifo + "'"));
+      CHECK_THAT(m, Catch::Contains(what + " '" + fifo + "'"));
       // /dev/zero never ends: a reader must not start reading it
       const auto z = message_of([&, r = read] { r("/dev/zero"); });
-      CHECK_THAT(z,
-                 Catch::Contains("'/dev/zero'") &&
-                   (Catch::Contains("is a device") ||
-                    Catch::Contains("is not a file")));
+      CHECK_THAT(z, Catch::Contains(what + " '/dev/zero' is a device"));
     }
 }
 
@@ -134,9 +130,10 @@ TEST_CASE("input files: a byte-order mark is read as the file without it",
   {
     const auto original = source + "/cases/studies/oedometer_time_step.prm";
     const auto base     = source + "/cases/oedometer_small.prm";
-    const auto a        = read_study(original, base);
+    const auto a        = study::read_study(original, base);
     const auto b =
-      read_study(bom_copy(dir, original, "oedometer_time_step.prm"), base);
+      study::read_study(bom_copy(dir, original, "oedometer_time_step.prm"),
+                        base);
     REQUIRE(a.variants.size() >= 3);
     REQUIRE(b.variants.size() == a.variants.size());
     for (std::size_t k = 0; k < a.variants.size(); ++k)
