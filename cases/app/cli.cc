@@ -257,9 +257,12 @@ namespace rockfill::cases
                  const long         hi,
                  ErrorList         &errors)
     {
-      char      *end = nullptr;
-      const long n   = std::strtol(v.c_str(), &end, 10);
-      if (v.empty() || *end != '\0' || n < lo || n > hi)
+      // decimal digits only: no sign, blanks, exponent or hex
+      const auto parsed = dem::parse_count(v);
+      const long n = parsed && *parsed <= static_cast<unsigned long long>(hi) ?
+                       static_cast<long>(*parsed) :
+                       lo - 1;
+      if (n < lo || n > hi)
         errors.add(name + " = '" + v + "': allowed: a whole number from " +
                    std::to_string(lo) + " to " + std::to_string(hi));
       return n;
