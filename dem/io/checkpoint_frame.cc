@@ -22,6 +22,18 @@ namespace rockfill::dem
       return s;
     }
 
+    /// `line` fit for a message: at most 80 characters, a byte that is not
+    /// printable ASCII shown as '?' (a damaged header may hold any byte).
+    std::string
+    printable(const std::string_view line)
+    {
+      std::string s(line.substr(0, 80));
+      for (char &c : s)
+        if (c < 0x20 || c > 0x7e)
+          c = '?';
+      return line.size() > 80 ? s + "..." : s;
+    }
+
     /// The words of the header line.
     std::vector<std::string_view>
     words(std::string_view line)
@@ -90,14 +102,14 @@ namespace rockfill::dem
     if (!v || *v != version)
       throw CheckpointError(
         "has layout version '" +
-        std::string(w.size() > 1 ? w[1] : std::string_view()) +
+        printable(w.size() > 1 ? w[1] : std::string_view()) +
         "'; this program reads version " + std::to_string(version));
     const auto length =
       w.size() == 4 ? field(w[2], "length=", 10) : std::nullopt;
     const auto crc = w.size() == 4 ? field(w[3], "crc32=", 16) : std::nullopt;
     if (!length || !crc)
       throw CheckpointError("is damaged: its first line '" +
-                            std::string(framed.substr(0, eol)) +
+                            printable(framed.substr(0, eol)) +
                             "' has no valid length=N crc32=XXXXXXXX");
     const std::string_view content = framed.substr(eol + 1);
     if (content.size() != *length)
