@@ -262,8 +262,10 @@ namespace rockfill::cases
         {
           const auto t = r.values(4, "wall line (ax ay bx by)");
           auto      &w = sp.sim.walls[k];
-          w.a          = {r.number(t[0], "wall ax"), r.number(t[1], "wall ay")};
-          w.b          = {r.number(t[2], "wall bx"), r.number(t[3], "wall by")};
+          w.a.x()      = r.number(t[0], "wall ax");
+          w.a.y()      = r.number(t[1], "wall ay");
+          w.b.x()      = r.number(t[2], "wall bx");
+          w.b.y()      = r.number(t[3], "wall by");
         }
       if (r.ok())
         check_walls(r, sp, wall_line);
@@ -289,10 +291,15 @@ namespace rockfill::cases
     {
       const auto t =
         r.values(8, "body line (x y angle vx vy spin members grain)");
-      const unsigned    line = r.line();
-      const dem::Vec<2> x(r.number(t[0], "body x"), r.number(t[1], "body y"));
-      const double      q = r.number(t[2], "body angle");
-      const dem::Vec<2> v(r.number(t[3], "body vx"), r.number(t[4], "body vy"));
+      const unsigned line = r.line();
+      // one declaration per value: problems are listed in the line's order
+      const double      bx = r.number(t[0], "body x");
+      const double      by = r.number(t[1], "body y");
+      const dem::Vec<2> x(bx, by);
+      const double      q  = r.number(t[2], "body angle");
+      const double      vx = r.number(t[3], "body vx");
+      const double      vy = r.number(t[4], "body vy");
+      const dem::Vec<2> v(vx, vy);
       const double      w  = r.number(t[5], "body spin");
       const unsigned    nm = r.count(t[6], "member count");
       const auto        g  = r.index(t[7], "body grain");
@@ -311,8 +318,10 @@ namespace rockfill::cases
       std::vector<double>      rad;
       for (unsigned m = 0; m < nm; ++m)
         {
-          const auto  u = r.values(3, "member line (x y r)");
-          dem::Vec<2> o(r.number(u[0], "member x"), r.number(u[1], "member y"));
+          const auto   u  = r.values(3, "member line (x y r)");
+          const double ox = r.number(u[0], "member x");
+          const double oy = r.number(u[1], "member y");
+          dem::Vec<2>  o(ox, oy);
           const double rm = r.number(u[2], "member radius");
           if (std::isfinite(rm) && !(rm > 0.0))
             r.problem("member radius " + text(rm) + " m must be > 0");

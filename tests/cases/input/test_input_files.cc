@@ -218,6 +218,7 @@ TEST_CASE("input files: every problem of a packing or specimen file at once",
       all += l + "\n";
     INFO(all);
     REQUIRE(lines.size() == 4);
+    // in the order of the file
     CHECK_THAT(lines[0], Catch::Contains("line 2: density '2052junk'"));
     CHECK_THAT(lines[1], Catch::Contains("line 11: body x '0x1p-3'"));
     CHECK_THAT(lines[2], Catch::Contains("line 11: body y 'nan'"));
