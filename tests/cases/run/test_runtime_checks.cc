@@ -152,7 +152,7 @@ TEST_CASE("runtime: very soft contacts (a step longer than the stages) end "
   const std::string s = summary_of(tmp);
   CHECK_THAT(s, Contains("\"status\": \"failed\""));
   // the stages took a step or two: the warning names the step
-  CHECK_THAT(s, Contains("time steps") && Contains("time step"));
+  CHECK_THAT(s, Contains("took only") && Contains("for a stage of"));
 }
 
 namespace
@@ -175,20 +175,25 @@ namespace
     return s + "bonds 0\nbroken_in_preparation 0\nend\n";
   }
 
-  const std::string unbonded_test =
-    " --set specimen/source=file --set specimen/file=unbonded.txt"
-    " --set 'loading/stresses=1e5' --set 'loading/chain stresses='"
-    " --set 'loading/max stage duration=0.01'";
+  /// the oedometer on that specimen (written into `tmp`): one short stage
+  std::string
+  unbonded_test(const TempDir &tmp)
+  {
+    tmp.write("unbonded.txt", unbonded_specimen());
+    return " --set specimen/source=file --set 'specimen/file=" +
+           (tmp / "unbonded.txt") +
+           "' --set 'loading/stresses=1e5' --set 'loading/chain stresses='"
+           " --set 'loading/max stage duration=0.01'";
+  }
 } // namespace
 
 TEST_CASE("runtime: a specimen file with no bonds (unbonded grains) runs: "
           "no crash, zero bonds, a physical void ratio",
           "[runtime][scene]")
 {
-  TempDir tmp;
-  tmp.write("unbonded.txt", unbonded_specimen());
+  TempDir    tmp;
   const auto r =
-    run_scene(tmp, source + "/cases/oedometer_small.prm", unbonded_test);
+    run_scene(tmp, source + "/cases/oedometer_small.prm", unbonded_test(tmp));
   INFO(r.out << r.err);
   REQUIRE(r.status == 0);
   const std::string s = summary_of(tmp);
@@ -204,20 +209,17 @@ TEST_CASE("runtime: contacts without stiffness are stopped before their "
           "first step puts the grains at infinity",
           "[runtime][scene]")
 {
-  TempDir tmp;
-  tmp.write("unbonded.txt", unbonded_specimen());
-  const auto r = run_scene(tmp,
-                           source + "/cases/oedometer_small.prm",
-                           unbonded_test + " --set 'contact/normal stiffness=0'"
-                                           " --set 'contact/shear stiffness=0'"
-                                           " --set 'walls/normal stiffness=0'"
-                                           " --set 'walls/shear stiffness=0'");
+  TempDir    tmp;
+  const auto r =
+    run_scene(tmp,
+              source + "/cases/oedometer_small.prm",
+              unbonded_test(tmp) + " --set 'contact/normal stiffness=0'"
+                                   " --set 'contact/shear stiffness=0'"
+                                   " --set 'walls/normal stiffness=0'"
+                                   " --set 'walls/shear stiffness=0'");
   INFO(r.out << r.err);
-  CHECK(r.status != 0);
-  if (r.status == 1)
-    CHECK_THAT(summary_of(tmp),
-               Contains("\"status\": \"failed\"") &&
-                 Contains("critical time step is inf"));
-  else // refused as input (exit 2), nothing written
-    CHECK(r.status == 2);
+  CHECK(r.status == 1);
+  CHECK_THAT(summary_of(tmp),
+             Contains("\"status\": \"failed\"") &&
+               Contains("the critical time step is inf s"));
 }
