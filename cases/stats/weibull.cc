@@ -136,10 +136,10 @@ namespace rockfill::cases
      * the Weibull law (Thoman, Bain & Antle 1969): m_hat/m and
      * m_hat ln(sigma0_hat/sigma0) have distributions free of (sigma0, m),
      * estimated from 1000 samples of the standard law (seeded: the same
-     * data give the same intervals; O(n) per sample, so 20 000 values take
-     * ~0.3 s). The textbook OLS errors are not used:
-     * the residuals of ranked data are correlated and they cover the truth
-     * in only ~25-40 % of samples (measured,
+     * data give the same intervals, on any number of threads; O(n) per
+     * sample, so 20 000 values take ~0.3 s on one core). The textbook OLS
+     * errors are not used: the residuals of ranked data are correlated and they
+     * cover the truth in only ~25-40 % of samples (measured,
      * tests/cases/stats/test_weibull.cc).
      */
     void
@@ -148,8 +148,7 @@ namespace rockfill::cases
                       const PlottingPosition pp)
     {
       const int           B = 1000;
-      std::mt19937_64     rng(0x5eed + n);
-      std::vector<double> ratio(B), shift(B), x(n), yc(n);
+      std::vector<double> ratio(B), shift(B), yc(n);
       double              ym = 0.0;
       for (unsigned i = 0; i < n; ++i)
         {
@@ -158,8 +157,23 @@ namespace rockfill::cases
         }
       for (double &v : yc)
         v -= ym;
-      for (int k = 0; k < B; ++k)
-        std::tie(ratio[k], shift[k]) = standard_pivots(yc, ym, rng, x);
+        // each sample its own seeded stream: the same intervals on any
+        // number of threads
+#ifdef ROCKFILL_WITH_OPENMP
+#pragma omp parallel
+#endif
+      {
+        std::vector<double> x(n);
+#ifdef ROCKFILL_WITH_OPENMP
+#pragma omp for schedule(static)
+#endif
+        for (int k = 0; k < B; ++k)
+          {
+            std::seed_seq   seed{0x5eedu, n, static_cast<unsigned>(k)};
+            std::mt19937_64 rng(seed);
+            std::tie(ratio[k], shift[k]) = standard_pivots(yc, ym, rng, x);
+          }
+      }
       std::sort(ratio.begin(), ratio.end());
       std::sort(shift.begin(), shift.end());
       const auto q = [&](const std::vector<double> &v, const double p) {

@@ -192,9 +192,9 @@ namespace rockfill::cases::study
           summaries[k] = read_variant_summary(v, folder(v));
         else
           v.reason = st.stop_signal != 0 ?
-                       "not run: the study was stopped by " +
-                         signal_name(st.stop_signal) :
-                       std::string("not run: the study stopped before it");
+                       "the study was stopped by " +
+                         signal_name(st.stop_signal) + " before it started" :
+                       std::string("the study stopped before it started");
       }
     const Variant &ref = st.variants[st.ref_index];
     for (std::size_t k = 0; k < st.variants.size(); ++k)

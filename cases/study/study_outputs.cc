@@ -297,7 +297,16 @@ namespace rockfill::cases::study
     write_study_csv(folder, st, p);
     write_plot_csv(folder, p);
     write_study_json(folder, st, timed, command, exe, p);
-    write_plot(folder, st, p, timed);
+    // a plot needs a point: without one gnuplot fails on an empty table
+    bool any = false;
+    for (std::size_t k = 0; k < p.time.size(); ++k)
+      any = any || (std::isfinite(p.time[k]) && std::isfinite(p.error[k]) &&
+                    p.error[k] > 0);
+    if (any)
+      write_plot(folder, st, p, timed);
+    else
+      std::cout << "rockfill study: no variant has a finite error above 0: "
+                   "no error_vs_time.png\n";
   }
 
   bool
@@ -306,7 +315,7 @@ namespace rockfill::cases::study
     std::cout << "rockfill study: " << (timed ? "timed" : "untimed (parallel)")
               << " results (error = " << st.measure << " against '"
               << st.reference << "'):\n";
-    std::printf("  %-24s %-7s %12s %12s %s\n",
+    std::printf("  %-24s %-11s %12s %12s %s\n",
                 "variant",
                 "status",
                 "wall_clock_s",
@@ -318,7 +327,7 @@ namespace rockfill::cases::study
       {
         const auto &v = st.variants[k];
         all_ok        = all_ok && v.ok;
-        std::printf("  %-24s %-7s %12.4g %12.4g %s%s\n",
+        std::printf("  %-24s %-11s %12.4g %12.4g %s%s\n",
                     v.name.c_str(),
                     variant_status(v).c_str(),
                     v.run_total,

@@ -391,7 +391,7 @@ TEST_CASE("study: a variant name that would leave variants/ is refused at "
   std::string s = column_study;
   s.replace(s.find("variant sf 0.2"), 14, "variant ..");
   s.replace(s.find("variant sf 0.5"), 14, "variant a/b");
-  s.replace(s.find("variant sf 1"), 12, "variant x\x01y");
+  s.replace(s.find("variant sf 1"), 12, "variant .hidden");
   dir.write("bad.prm", s);
   const auto r = run_rockfill("study bad.prm --output out", dir);
   INFO("stderr: " << r.err);
@@ -401,12 +401,20 @@ TEST_CASE("study: a variant name that would leave variants/ is refused at "
         std::string::npos);
   CHECK(r.err.find("bad.prm:13: variant name 'a/b' contains '/'") !=
         std::string::npos);
-  CHECK(r.err.find("variant name 'x\\x01y' contains a control character "
-                   "(code 1)") != std::string::npos);
+  CHECK(r.err.find("variant name '.hidden' starts with '.'") !=
+        std::string::npos);
   CHECK(r.err.find("allowed: printable characters except '/'") !=
         std::string::npos);
   CHECK_FALSE(std::filesystem::exists(dir / "out"));
   CHECK_FALSE(std::filesystem::exists(dir / "variants"));
+  // a control character in a name: the study file is no text file
+  s = column_study;
+  s.replace(s.find("variant sf 1"), 12, "variant x\x01y");
+  dir.write("bad.prm", s);
+  const auto c = run_rockfill("study bad.prm --output out", dir);
+  CHECK(c.status == 2);
+  CHECK(c.err.find("is not a text file") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(dir / "out"));
 }
 
 TEST_CASE("study: variants that cannot start are all reported before any "
@@ -471,7 +479,7 @@ TEST_CASE("study: a metric that cannot be computed fails the study (exit 1) "
 }
 
 TEST_CASE("study: a runtime failure (logs/ is a file) exits 1 with the "
-          "reason, not an abort",
+          "reason and does not abort",
           "[study]")
 {
   TempDir dir;
@@ -568,6 +576,8 @@ TEST_CASE("study: SIGTERM is forwarded to the running variants, which are "
           !fs::exists(dir / "out/variants/sf_0.2/summary.json")) &&
          std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60))
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  // summary.json is written just before a run installs its stop handler
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
   const std::string variants = "out/variants/sf_";
   CHECK(processes_with(dir.path(), variants).size() == 2);
   kill(study, SIGTERM);
