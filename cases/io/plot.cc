@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iterator>
 #include <sstream>
+#include <stdexcept>
 
 namespace rockfill::cases
 {
@@ -20,7 +21,8 @@ namespace rockfill::cases
       {
         const auto u = static_cast<unsigned char>(c);
         if (c == '\'')
-          out += "''";
+          out +=
+            "\xe2\x80\x99"; // U+2019: gnuplot's '' fails at a string's start
         else if (u < 0x20 || u == 0x7f)
           out += ' '; // a newline would end the command: one line, always
         else
@@ -68,16 +70,23 @@ namespace rockfill::cases
       const std::string tmp = folder.file(png + ".tmp");
       const auto        r   = run_program(gnuplot, {script}, folder.path());
       std::error_code   ec;
-      if (r.status != 0 || !complete_png(tmp))
+      if (r.status != 0)
         {
           std::filesystem::remove(tmp, ec);
-          message = "plot " + png + " not written: gnuplot " +
-                    (r.status != 0 ?
-                       "failed (exit status " + std::to_string(r.status) + ")" :
-                       "wrote an incomplete PNG") +
-                    " on " + folder.file(script) +
+          message = "plot " + png + " not written: gnuplot failed (exit " +
+                    "status " + std::to_string(r.status) + ") on " +
+                    folder.file(script) +
                     (r.error_text.empty() ? "" : ": " + one_line(r.error_text));
           return false;
+        }
+      // gnuplot exits 0 when the PNG's writes failed (a full disk): the
+      // run fails as for any other file it could not write
+      if (!complete_png(tmp))
+        {
+          std::filesystem::remove(tmp, ec);
+          throw std::runtime_error("error while writing '" + tmp +
+                                   "': gnuplot's PNG lacks its end (disk "
+                                   "full or file too large?)");
         }
       std::filesystem::rename(tmp, folder.file(png), ec);
       if (ec)

@@ -27,7 +27,7 @@ namespace rockfill::cases
   };
 
   /**
-   * @brief `text` as a single-quoted gnuplot string: ' doubled, control
+   * @brief `text` as a single-quoted gnuplot string: ' shown as U+2019, control
    * characters (a newline would end the command) made blanks. gnuplot
    * expands neither backticks nor escapes in such a string, so text from
    * an input file is only ever data. Never put such text into a
@@ -40,9 +40,11 @@ namespace rockfill::cases
    * @brief Writes SPEC.png (and the gnuplot script beside it, so that a
    * user can restyle the plot) into the folder. Returns false, with the
    * reason in `message`, if gnuplot is not installed or fails (exit
-   * status not 0, or a PNG without its IEND chunk: then no PNG is left);
-   * a run does not fail for a missing plot. gnuplot runs without a shell,
-   * in the folder.
+   * status not 0; no PNG is left): a run does not fail for a missing
+   * plot. A PNG without its IEND chunk is a failed write (gnuplot exits 0
+   * on a full disk): removed, and std::runtime_error thrown, as
+   * OutputFolder::write() does. gnuplot runs without a shell, in the
+   * folder.
    */
   bool
   make_plot(OutputFolder &folder, const PlotSpec &spec, std::string &message);

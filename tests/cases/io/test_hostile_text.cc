@@ -38,16 +38,17 @@ namespace
   }
 } // namespace
 
-TEST_CASE("gnuplot strings: quotes doubled, control characters blanked",
+TEST_CASE("gnuplot strings: apostrophes as U+2019, control characters "
+          "blanked",
           "[plots][hostile-text]")
 {
   CHECK(gnuplot_string("plain") == "'plain'");
-  CHECK(gnuplot_string("it's") == "'it''s'");
+  CHECK(gnuplot_string("it's") == "'it\xe2\x80\x99s'");
   CHECK(gnuplot_string("a\nb\rc\td") == "'a b c d'");
   // backticks, $ and backslashes are literal in a single-quoted string
   CHECK(gnuplot_string("`x` $(y) \\n") == "'`x` $(y) \\n'");
   CHECK(gnuplot_string("'; system(\"x\"); print '") ==
-        "'''; system(\"x\"); print '''");
+        "'\xe2\x80\x99; system(\"x\"); print \xe2\x80\x99'");
 }
 
 TEST_CASE("plots with hostile titles, labels and folder: made, nothing runs",
@@ -148,6 +149,7 @@ end
 subsection contact
   set normal stiffness = 1e6
   set shear stiffness  = 1e6
+  set friction         = 0.0
 end
 subsection walls
   set normal stiffness = 1e6
@@ -162,14 +164,14 @@ subsection packing
   set file   = column.txt
 end
 subsection settle
-  set max duration               = 0.05
+  set max duration               = 0.1
   set unbalanced ratio tolerance = 0
   set lower top wall             = false
 end
 subsection compression
   set mode         = velocity
   set velocity     = 0.05
-  set max duration = 0.1
+  set max duration = 0.2
 end
 subsection output
   set plots    = false

@@ -48,9 +48,11 @@ TEST_CASE("a run under a small file-size limit exits 1 and leaves no "
           "temporary, no incomplete PNG and no summary saying running or ok",
           "[write-fault]")
 {
-  // limits in 512-byte blocks (sh's ulimit -f): the first cuts the
-  // snapshots and CSVs, the second lets them through but not every PNG
-  for (const int blocks : {2, 40})
+  // limits in 512-byte blocks (sh's ulimit -f), against the files of
+  // cases/crushing.prm (summary.json about 3 kB, VTU files 1-4 kB, the
+  // PNG about 37 kB): 1 kB stops the first summary.json, 3 kB a snapshot
+  // in the run, 10 kB only the PNG (which gnuplot truncates, exit 0)
+  for (const int blocks : {2, 6, 20})
     {
       TempDir           dir;
       const std::string cmd =
