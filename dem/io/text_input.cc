@@ -44,10 +44,9 @@ namespace rockfill::dem
       throw InputFileError(what + " '" + path + "' is " + kind_of(st.st_mode) +
                            ", not a regular file");
     if (std::uintmax_t(st.st_size) > max_bytes)
-      throw InputFileError(what + " '" + path + "' has " +
-                           std::to_string(st.st_size) +
-                           " bytes, more than the limit of " +
-                           std::to_string(max_bytes));
+      throw InputFileError(
+        what + " '" + path + "' has " + std::to_string(st.st_size) +
+        " bytes, more than the limit of " + std::to_string(max_bytes));
   }
 
   std::string_view
@@ -87,8 +86,10 @@ namespace rockfill::dem
                            token.front() == '-' || token.front() == '.'))
       return std::nullopt;
     double     x   = 0.0;
-    const auto res = std::from_chars(token.data(), token.data() + token.size(),
-                                     x, std::chars_format::general);
+    const auto res = std::from_chars(token.data(),
+                                     token.data() + token.size(),
+                                     x,
+                                     std::chars_format::general);
     if (res.ec != std::errc() || res.ptr != token.data() + token.size() ||
         !std::isfinite(x))
       return std::nullopt;

@@ -22,7 +22,8 @@ namespace rockfill::dem
   /// The largest input file read (scene, specimen, packing, CSV files and
   /// checkpoints): far above any real input, small enough that a wrong file
   /// is refused before it is read.
-  inline constexpr std::uintmax_t max_input_file_bytes = std::uintmax_t(1) << 31;
+  inline constexpr std::uintmax_t max_input_file_bytes = std::uintmax_t(1)
+                                                         << 31;
 
   /**
    * @brief Throws InputFileError, naming `what` and the path, unless `path`

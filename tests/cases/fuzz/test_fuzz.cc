@@ -35,9 +35,9 @@ namespace
 
   /// the text values a mutated number becomes
   const std::vector<std::string> hostile_values = {
-    "0",     "-1",     "1e300", "-1e300", "1e-300", "nan",  "inf",
-    "-inf",  "",       "x",     "0x10",   "1e5x",   "1e400", "99999999999",
-    "-0",    "1,2",    "'",     "`",      "$(x)",   "..",   "/"};
+    "0",    "-1",  "1e300", "-1e300", "1e-300", "nan",   "inf",
+    "-inf", "",    "x",     "0x10",   "1e5x",   "1e400", "99999999999",
+    "-0",   "1,2", "'",     "`",      "$(x)",   "..",    "/"};
 
   std::vector<std::string>
   lines_of(const std::string &text)
@@ -68,8 +68,8 @@ namespace
     if (lines.empty())
       return text;
     std::uniform_int_distribution<std::size_t> pick_line(0, lines.size() - 1);
-    const int kind = std::uniform_int_distribution<int>(0, 5)(rng);
-    const auto k   = pick_line(rng);
+    const int  kind = std::uniform_int_distribution<int>(0, 5)(rng);
+    const auto k    = pick_line(rng);
     if (kind <= 1)
       {
         // the n-th number-like token of the line
@@ -84,8 +84,9 @@ namespace
         auto end = l.find_first_of(" \t,:", pos);
         if (end == std::string::npos)
           end = l.size();
-        const auto &v = hostile_values[std::uniform_int_distribution<
-          std::size_t>(0, hostile_values.size() - 1)(rng)];
+        const auto &v =
+          hostile_values[std::uniform_int_distribution<std::size_t>(
+            0, hostile_values.size() - 1)(rng)];
         what = "line " + std::to_string(k + 1) + ": '" +
                l.substr(pos, end - pos) + "' -> '" + v + "'";
         l.replace(pos, end - pos, v);
@@ -130,7 +131,7 @@ namespace
         return bytes.substr(0, at);
       }
     const int x = std::uniform_int_distribution<int>(1, 255)(rng);
-    what = "byte " + std::to_string(at) + " of " +
+    what        = "byte " + std::to_string(at) + " of " +
            std::to_string(bytes.size()) + " xor " + std::to_string(x);
     bytes[at] = char(bytes[at] ^ x);
     return bytes;
@@ -220,8 +221,7 @@ namespace
   {
     const auto r = run_program("/usr/bin/timeout",
                                "-k 5 " + std::to_string(time_limit_s) + " '" +
-                                 std::string(ROCKFILL_EXECUTABLE) + "' " +
-                                 args,
+                                 std::string(ROCKFILL_EXECUTABLE) + "' " + args,
                                dir);
     INFO("mutation: " << what << "\nrockfill " << args << "\nexit status "
                       << r.status << "\nstderr:\n"
@@ -274,7 +274,7 @@ namespace
 
 TEST_CASE("fuzz: mutated scene files keep the contract", "[fuzz]")
 {
-  std::mt19937 rng(fuzz_seed);
+  std::mt19937                                           rng(fuzz_seed);
   const std::vector<std::pair<std::string, std::string>> scenes = {
     {"cases/box_demo.prm", box_caps},
     {"cases/oedometer_small.prm", oedometer_caps}};
@@ -290,7 +290,8 @@ TEST_CASE("fuzz: mutated scene files keep the contract", "[fuzz]")
           std::string what;
           dir.write("scene.prm", mutate_text(text, rng, what));
           dir.write("specimen.txt", specimen);
-          check_contract("run scene.prm --output out" + caps, dir,
+          check_contract("run scene.prm --output out" + caps,
+                         dir,
                          file + ": " + what);
         }
     }
@@ -307,8 +308,9 @@ TEST_CASE("fuzz: mutated specimen files keep the contract", "[fuzz]")
       TempDir     dir;
       std::string what;
       dir.write("specimen.txt", mutate_text(specimen, rng, what));
-      check_contract("run '" + source + "/cases/oedometer_small.prm' --output "
-                     "out" +
+      check_contract("run '" + source +
+                       "/cases/oedometer_small.prm' --output "
+                       "out" +
                        oedometer_caps + " --set 'specimen/file=" + dir.path() +
                        "/specimen.txt'",
                      dir,
@@ -323,12 +325,12 @@ TEST_CASE("fuzz: damaged checkpoints are refused", "[fuzz]")
   TempDir origin;
   origin.write("specimen.txt",
                read_file(source + "/tests/cases/data/specimen_14_grains.txt"));
-  const auto r = run_program(ROCKFILL_STOP_TRIGGER,
-                             "poll:300 run '" + source +
-                               "/cases/oedometer_small.prm' --output out" +
-                               oedometer_caps + " --set 'specimen/file=" +
-                               origin.path() + "/specimen.txt'",
-                             origin);
+  const auto r =
+    run_program(ROCKFILL_STOP_TRIGGER,
+                "poll:300 run '" + source +
+                  "/cases/oedometer_small.prm' --output out" + oedometer_caps +
+                  " --set 'specimen/file=" + origin.path() + "/specimen.txt'",
+                origin);
   REQUIRE(r.status != 0);
   std::string ckpt;
   for (const auto &e : fs::directory_iterator(origin / "out"))
@@ -345,11 +347,11 @@ TEST_CASE("fuzz: damaged checkpoints are refused", "[fuzz]")
       std::string what;
       std::ofstream(dir / ("out/" + ckpt), std::ios::binary)
         << mutate_binary(bytes, rng, what);
-      const auto res = run_program("/usr/bin/timeout",
-                                   "-k 5 " + std::to_string(time_limit_s) +
-                                     " '" + ROCKFILL_EXECUTABLE +
-                                     "' resume out",
-                                   dir);
+      const auto res =
+        run_program("/usr/bin/timeout",
+                    "-k 5 " + std::to_string(time_limit_s) + " '" +
+                      ROCKFILL_EXECUTABLE + "' resume out",
+                    dir);
       INFO("checkpoint mutation: " << what << "\nexit status " << res.status
                                    << "\nstderr:\n"
                                    << res.err);

@@ -78,7 +78,7 @@ namespace
   std::vector<BadInput>
   read_index()
   {
-    std::vector<BadInput> cases;
+    std::vector<BadInput>              cases;
     std::vector<std::filesystem::path> indices;
     for (const auto &e : std::filesystem::directory_iterator(corpus))
       if (is_index(e.path()))
@@ -106,8 +106,8 @@ TEST_CASE("bad-input corpus: each file gives exit status 2, its message and "
                         c.extra + " --output out";
       const auto r = run_rockfill(args, dir);
       INFO(c.index << ":" << c.line_no << ": rockfill " << args
-                           << "\nexit status " << r.status << "\nstderr:\n"
-                           << r.err);
+                   << "\nexit status " << r.status << "\nstderr:\n"
+                   << r.err);
       CHECK(r.status == 2);
       CHECK(r.out.empty());
       CHECK(r.err.find(c.expected) != std::string::npos);

@@ -548,7 +548,7 @@ namespace
 } // namespace
 
 TEST_CASE("study: SIGTERM is forwarded to the running variants, which are "
-          "waited for; study.json says interrupted",
+          "waited for, and study.json says interrupted",
           "[study][signal]")
 {
   namespace fs = std::filesystem;

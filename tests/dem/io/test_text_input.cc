@@ -20,15 +20,32 @@ TEST_CASE("strict numbers: a whole finite decimal token or nothing",
   CHECK(parse_finite("+3") == 3.0);
   CHECK(parse_finite(".5") == 0.5);
   CHECK(parse_finite("0.95e8") == 0.95e8);
-  for (const char *bad : {"", " 1", "1 ", "1e5x", "100xyz", "0.95e8junk",
-                          "0x10", "0x1p3", "inf", "-inf", "nan", "NaN",
-                          "1e999", "-1e999", "e5", "-", "+", "+-1", "1,5"})
+  for (const char *bad : {"",
+                          " 1",
+                          "1 ",
+                          "1e5x",
+                          "100xyz",
+                          "0.95e8junk",
+                          "0x10",
+                          "0x1p3",
+                          "inf",
+                          "-inf",
+                          "nan",
+                          "NaN",
+                          "1e999",
+                          "-1e999",
+                          "e5",
+                          "-",
+                          "+",
+                          "+-1",
+                          "1,5"})
     {
       INFO("token '" << bad << "'");
       CHECK_FALSE(parse_finite(bad).has_value());
     }
   CHECK(parse_count("42") == 42u);
-  for (const char *bad : {"", "-1", "+1", "1e3", "0x10", "4 2", "99999999999999999999999"})
+  for (const char *bad :
+       {"", "-1", "+1", "1e3", "0x10", "4 2", "99999999999999999999999"})
     {
       INFO("token '" << bad << "'");
       CHECK_FALSE(parse_count(bad).has_value());
@@ -45,7 +62,8 @@ TEST_CASE("input files: a FIFO, a device or a directory is refused at once",
   REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
   // nobody writes to the FIFO: opening it for reading would block forever
   CHECK_THROWS_WITH(read_text_file(fifo, "packing file"),
-                    Catch::Contains("is a FIFO (named pipe), not a regular file") &&
+                    Catch::Contains(
+                      "is a FIFO (named pipe), not a regular file") &&
                       Catch::Contains("packing file"));
   CHECK_THROWS_WITH(read_text_file("/dev/zero", "CSV file"),
                     Catch::Contains("'/dev/zero' is a device"));

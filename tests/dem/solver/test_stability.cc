@@ -345,8 +345,13 @@ TEST_CASE("forced supercritical step: the watchdog stops the run within "
           message = e.what();
         }
       INFO("omega dt = " << wdt << ": " << message);
-      CHECK(message.find(wdt < 3 ? "kinetic energy blow-up" : "non-finite") !=
-            std::string::npos);
+      // a slow growth is caught by the energy and travel checks; a fast
+      // one (omega dt = 6: 1e302 J by step 100) by the same checks before
+      // the numbers overflow, or else by the non-finite check
+      const bool blow_up =
+        message.find("kinetic energy blow-up") != std::string::npos;
+      const bool non_finite = message.find("non-finite") != std::string::npos;
+      CHECK((wdt < 3 ? blow_up : (blow_up || non_finite)));
       CHECK(message.find("unstable") != std::string::npos);
       CHECK(message.find("smaller time step") != std::string::npos);
       // three growing checks after the first one: within 4 intervals
