@@ -3,6 +3,7 @@
 // newlines reach gnuplot only as data and never reach a shell; the plots
 // are still made. Scene and study names cannot lead outside results/.
 #include <tests/cases/cli_helpers.h>
+#include <tests/cases/column_scene.h>
 #include <tests/cases/io/hostile_helpers.h>
 
 #include <cases/io/external_program.h>
@@ -132,52 +133,6 @@ TEST_CASE("scene/name cannot lead out of results/: exit 2, nothing written",
     }
 }
 
-namespace
-{
-  const std::string column_packing =
-    "# x y r: five 10 mm disks in a column\n"
-    "0.00525 0.0055 0.005\n0.00525 0.0160 0.005\n"
-    "0.00525 0.0265 0.005\n0.00525 0.0370 0.005\n"
-    "0.00525 0.0475 0.005\n";
-
-  /// Five disks in a column pressed by the top wall (as in
-  /// tests/cases/study/test_study.cc), short
-  const std::string column_scene = R"(
-subsection scene
-  set type = box
-end
-subsection contact
-  set normal stiffness = 1e6
-  set shear stiffness  = 1e6
-  set friction         = 0.0
-end
-subsection walls
-  set normal stiffness = 1e6
-  set shear stiffness  = 1e6
-end
-subsection box
-  set width  = 0.0105
-  set height = 0.055
-end
-subsection packing
-  set source = file
-  set file   = column.txt
-end
-subsection settle
-  set max duration               = 0.1
-  set unbalanced ratio tolerance = 0
-  set lower top wall             = false
-end
-subsection compression
-  set mode         = velocity
-  set velocity     = 0.05
-  set max duration = 0.2
-end
-subsection output
-  set plots    = false
-  set progress = false
-end
-)";
 } // namespace
 
 TEST_CASE("a study's hostile study, variant and reference names are only "

@@ -2,6 +2,7 @@
 // tiny base scene, bad study files; and the watchdog's diagnosis of a
 // forced unstable scene in summary.json.
 #include <tests/cases/cli_helpers.h>
+#include <tests/cases/column_scene.h>
 
 #include <cases/study/study.h>
 
@@ -66,55 +67,6 @@ namespace
                  {3, 2e5, strain_factor * 0.008, 2e5}};
     return d;
   }
-
-  const std::string column_packing =
-    "# x y r: five 10 mm disks in a column\n"
-    "0.00525 0.0055 0.005\n0.00525 0.0160 0.005\n"
-    "0.00525 0.0265 0.005\n0.00525 0.0370 0.005\n"
-    "0.00525 0.0475 0.005\n";
-
-  /// Five disks in a column pressed by the top wall at constant speed:
-  /// no chaos, so the stress at a wall position converges with dt.
-  const std::string column_scene = R"(
-subsection scene
-  set type = box
-end
-subsection contact
-  set normal stiffness = 1e6
-  set shear stiffness  = 1e6
-  set friction         = 0.0
-end
-subsection walls
-  set normal stiffness = 1e6
-  set shear stiffness  = 1e6
-  set friction         = 0.0
-end
-subsection integration
-  set local damping = 0.3
-end
-subsection box
-  set width  = 0.0105
-  set height = 0.055
-end
-subsection packing
-  set source = file
-  set file   = column.txt
-end
-subsection settle
-  set max duration               = 0.1
-  set unbalanced ratio tolerance = 0
-  set lower top wall             = false
-end
-subsection compression
-  set mode         = velocity
-  set velocity     = 0.05
-  set max duration = 0.2
-end
-subsection output
-  set plots    = false
-  set progress = false
-end
-)";
 
   /// A study of the column scene over the given safety factors of the
   /// automatic step, the first one the reference.
