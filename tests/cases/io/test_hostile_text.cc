@@ -133,8 +133,6 @@ TEST_CASE("scene/name cannot lead out of results/: exit 2, nothing written",
     }
 }
 
-} // namespace
-
 TEST_CASE("a study's hostile study, variant and reference names are only "
           "labels of its plot",
           "[study][plots][hostile-text]")
