@@ -138,8 +138,7 @@ TEST_CASE("a study's hostile study, variant and reference names are only "
           "[study][plots][hostile-text]")
 {
   TempDir dir;
-  dir.write("column.txt", column_packing);
-  dir.write("column.prm", column_scene);
+  write_column_scene(dir);
   // the names become the plot's title and labels (and the variants'
   // folders, sanitised by the study)
   const std::string ref = "ref '; system(\"touch PWNED1\"); print '";
@@ -170,8 +169,7 @@ TEST_CASE("study/name as the default folder cannot lead out of results/",
           "[study][hostile-text][bad-input]")
 {
   TempDir dir;
-  dir.write("column.txt", column_packing);
-  dir.write("column.prm", column_scene);
+  write_column_scene(dir);
   dir.write("study.prm",
             "subsection study\n  set base scene = column.prm\n"
             "  set name = ../../escaped\n  set reference = a\nend\n"

@@ -151,8 +151,7 @@ TEST_CASE("study runner on a tiny base scene: reference error zero, coarser "
           "[study]")
 {
   TempDir dir;
-  dir.write("column.txt", column_packing);
-  dir.write("column.prm", column_scene);
+  write_column_scene(dir);
   dir.write("study.prm", column_study);
   const auto r = run_rockfill("study study.prm --output out --quiet", dir);
   INFO(r.out << r.err);
@@ -198,8 +197,7 @@ TEST_CASE("bad study files: exit 2, the parameter named, nothing written",
           "[study]")
 {
   TempDir dir;
-  dir.write("column.txt", column_packing);
-  dir.write("column.prm", column_scene);
+  write_column_scene(dir);
   auto expect = [&](const std::string &from,
                     const std::string &to,
                     const std::string &needle) {
@@ -239,8 +237,7 @@ TEST_CASE("a time step forced above the critical one is caught by the "
           "[study][stability]")
 {
   TempDir dir;
-  dir.write("column.txt", column_packing);
-  dir.write("column.prm", column_scene);
+  write_column_scene(dir);
   // the critical step of the column is 1.6e-4 s: 1e-3 s is ~6x above it
   // (the code's bound sqrt(m/K) is conservative: 3x still runs)
   const auto refused = run_rockfill(
@@ -279,8 +276,7 @@ TEST_CASE("study --reuse: variants finished by the same command are read "
 {
   namespace fs = std::filesystem;
   TempDir dir;
-  dir.write("column.txt", column_packing);
-  dir.write("column.prm", column_scene);
+  write_column_scene(dir);
   const std::string two = column_study_of({"0.05", "1"});
   dir.write("study.prm", two);
   const auto r = run_rockfill("study study.prm --output out --quiet", dir);
@@ -338,8 +334,7 @@ TEST_CASE("study: a variant name that would leave variants/ is refused at "
           "[study][bad-input]")
 {
   TempDir dir;
-  dir.write("column.txt", column_packing);
-  dir.write("column.prm", column_scene);
+  write_column_scene(dir);
   std::string s = column_study;
   s.replace(s.find("variant sf 0.2"), 14, "variant ..");
   s.replace(s.find("variant sf 0.5"), 14, "variant a/b");
@@ -374,8 +369,7 @@ TEST_CASE("study: variants that cannot start are all reported before any "
           "[study][bad-input]")
 {
   TempDir dir;
-  dir.write("column.txt", column_packing);
-  dir.write("column.prm", column_scene);
+  write_column_scene(dir);
   // a time step 6x above the critical one is refused by `rockfill run`
   // while it builds the scene (prepare), not by the parameter checks
   std::string s = column_study;
@@ -402,8 +396,7 @@ TEST_CASE("study: a metric that cannot be computed fails the study (exit 1) "
           "[study]")
 {
   TempDir dir;
-  dir.write("column.txt", column_packing);
-  dir.write("column.prm", column_scene);
+  write_column_scene(dir);
   std::string s = column_study_of({"0.05", "1"});
   s.replace(s.find("end\n"),
             4,
@@ -435,8 +428,7 @@ TEST_CASE("study: a runtime failure (logs/ is a file) exits 1 with the "
           "[study]")
 {
   TempDir dir;
-  dir.write("column.txt", column_packing);
-  dir.write("column.prm", column_scene);
+  write_column_scene(dir);
   dir.write("study.prm", column_study_of({"0.05", "1"}));
   std::filesystem::create_directory(dir / "out");
   dir.write("out/logs", "not a folder\n");
@@ -505,17 +497,16 @@ TEST_CASE("study: SIGTERM is forwarded to the running variants, which are "
 {
   namespace fs = std::filesystem;
   TempDir dir;
-  dir.write("column.txt", column_packing);
   // a compression of ~minutes: the variants are still running when the
   // signal comes
-  std::string slow = column_scene;
+  std::string slow = column_scene();
   slow.replace(slow.find("set velocity     = 0.05"),
                23,
                "set velocity     = 1e-5");
   slow.replace(slow.find("set max duration = 0.2"),
                22,
                "set max duration = 1000");
-  dir.write("column.prm", slow);
+  write_column_scene(dir, slow);
   std::string s = column_study_of({"0.05", "0.2", "1"});
   s.replace(s.find("end\n"), 4, "  set parallel jobs = 2\nend\n");
   dir.write("study.prm", s);
