@@ -5,6 +5,7 @@
 // and nothing in the output folder changes; a FIFO as the checkpoint is
 // refused at once; --checkpoint-every has a lower bound of 1 s.
 #include <tests/cases/cli_helpers.h>
+#include <tests/cases/run/small_oedometer.h>
 
 #include <catch2/catch.hpp>
 
@@ -23,21 +24,6 @@ namespace fs = std::filesystem;
 
 namespace
 {
-  /// The small oedometer shortened as in test_resume.cc (a few seconds).
-  std::string
-  small_oedometer(const std::string &out)
-  {
-    return "run '" + std::string(ROCKFILL_SOURCE_DIR) +
-           "/cases/oedometer_small.prm' --output '" + out +
-           "' --set 'specimen/number of grains=14' --set specimen/width=0.11"
-           " --set specimen/height=0.1 --set 'loading/stresses=1e5, 3e5, 1e5'"
-           " --set 'loading/chain stresses=1e5, 3e5' --set "
-           "output/progress=false --set output/plots=false"
-           " --set 'specimen/expansion duration=0.01'"
-           " --set 'specimen/max duration=0.01' --set 'loading/max stage "
-           "duration=0.01' --set 'loading/max speed=0.5'";
-  }
-
   /// Every file of `dir` with its content (what a refused resume must leave
   /// as it was).
   std::map<std::string, std::string>
