@@ -1,14 +1,19 @@
-// fork + exec of an external program, its working folder set in the
-// child: the folder's name and the arguments never pass through sh.
+// Starting an external program with posix_spawn, its working folder set
+// in the child: the folder's name and the arguments never pass through sh.
 #include <cases/io/external_program.h>
 
 #include <algorithm>
 #include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <fcntl.h>
+#include <spawn.h>
+#include <stdexcept>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
+
+extern char **environ;
 
 namespace rockfill::cases
 {
@@ -37,21 +42,54 @@ namespace rockfill::cases
     return {};
   }
 
+  int
+  spawn_program(const std::vector<std::string> &argv,
+                const SpawnOptions             &options)
+  {
+    std::vector<char *> args;
+    for (const auto &a : argv)
+      args.push_back(const_cast<char *>(a.c_str()));
+    args.push_back(nullptr);
+    posix_spawn_file_actions_t fa;
+    posix_spawn_file_actions_init(&fa);
+    posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
+    if (!options.output_file.empty())
+      {
+        posix_spawn_file_actions_addopen(&fa,
+                                         1,
+                                         options.output_file.c_str(),
+                                         O_WRONLY | O_CREAT | O_TRUNC,
+                                         0644);
+        posix_spawn_file_actions_adddup2(&fa, 1, 2);
+      }
+    else
+      {
+        posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+        if (options.stderr_fd >= 0)
+          posix_spawn_file_actions_adddup2(&fa, options.stderr_fd, 2);
+      }
+    if (!options.working_directory.empty())
+      posix_spawn_file_actions_addchdir_np(&fa,
+                                           options.working_directory.c_str());
+    posix_spawnattr_t attr;
+    posix_spawnattr_init(&attr);
+    if (options.own_process_group)
+      {
+        posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);
+        posix_spawnattr_setpgroup(&attr, 0);
+      }
+    pid_t     pid = -1;
+    const int rc  = posix_spawn(&pid, args[0], &fa, &attr, args.data(), environ);
+    posix_spawnattr_destroy(&attr);
+    posix_spawn_file_actions_destroy(&fa);
+    if (rc != 0)
+      throw std::runtime_error("cannot start " + argv.at(0) + ": " +
+                               std::strerror(rc));
+    return pid;
+  }
+
   namespace
   {
-    /// The child: only async-signal-safe calls between fork and exec (the
-    /// parent may have other threads).
-    [[noreturn]] void
-    exec_child(const char *exe, char *const argv[], const char *cwd, int err)
-    {
-      const int null = ::open("/dev/null", O_RDWR);
-      if (null < 0 || ::dup2(null, 0) < 0 || ::dup2(null, 1) < 0 ||
-          ::dup2(err, 2) < 0 || ::chdir(cwd) != 0)
-        ::_exit(127);
-      ::execv(exe, argv);
-      ::_exit(127);
-    }
-
     /// Up to `limit` bytes of the pipe, the rest read and dropped (so
     /// that the child never blocks on a full pipe).
     std::string
@@ -78,29 +116,28 @@ namespace rockfill::cases
               const std::vector<std::string> &args,
               const std::string              &working_directory)
   {
-    // everything the child needs is built before fork
-    std::vector<std::string> strings{executable};
-    strings.insert(strings.end(), args.begin(), args.end());
-    std::vector<char *> argv;
-    for (auto &s : strings)
-      argv.push_back(s.data());
-    argv.push_back(nullptr);
+    std::vector<std::string> argv{executable};
+    argv.insert(argv.end(), args.begin(), args.end());
     ProgramResult r;
     int           fds[2];
     if (::pipe2(fds, O_CLOEXEC) != 0)
       return r;
-    const pid_t pid = ::fork();
-    if (pid == 0)
-      exec_child(executable.c_str(),
-                 argv.data(),
-                 working_directory.c_str(),
-                 fds[1]);
-    ::close(fds[1]);
-    if (pid < 0)
+    SpawnOptions options;
+    options.working_directory = working_directory;
+    options.stderr_fd         = fds[1];
+    pid_t pid                 = -1;
+    try
+      {
+        pid = spawn_program(argv, options);
+      }
+    catch (const std::runtime_error &e)
       {
         ::close(fds[0]);
+        ::close(fds[1]);
+        r.error_text = e.what();
         return r;
       }
+    ::close(fds[1]);
     r.error_text = read_head(fds[0], 2000);
     ::close(fds[0]);
     int raw = 0;

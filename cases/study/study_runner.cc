@@ -2,25 +2,21 @@
 // own, st.jobs at once, its output in a log file beside its folder.
 #include <cases/study/study_steps.h>
 
+#include <cases/io/external_program.h>
 #include <cases/run/stop_signals.h>
 
-#include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
-#include <cstring>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 #include <stdexcept>
-
-extern char **environ;
 
 namespace rockfill::cases::study
 {
@@ -43,28 +39,10 @@ namespace rockfill::cases::study
     pid_t
     spawn(const std::vector<std::string> &args, const std::string &log)
     {
-      std::vector<char *> argv;
-      for (const auto &a : args)
-        argv.push_back(const_cast<char *>(a.c_str()));
-      argv.push_back(nullptr);
-      posix_spawn_file_actions_t fa;
-      posix_spawn_file_actions_init(&fa);
-      posix_spawn_file_actions_addopen(
-        &fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      posix_spawn_file_actions_adddup2(&fa, 1, 2);
-      posix_spawnattr_t attr;
-      posix_spawnattr_init(&attr);
-      posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);
-      posix_spawnattr_setpgroup(&attr, 0);
-      pid_t     pid = -1;
-      const int rc =
-        posix_spawn(&pid, argv[0], &fa, &attr, argv.data(), environ);
-      posix_spawnattr_destroy(&attr);
-      posix_spawn_file_actions_destroy(&fa);
-      if (rc != 0)
-        throw std::runtime_error("cannot start " + args[0] + ": " +
-                                 std::strerror(rc));
-      return pid;
+      SpawnOptions options;
+      options.output_file       = log;
+      options.own_process_group = true;
+      return spawn_program(args, options);
     }
 
     /// Whether a variant's folder holds a finished run (summary.json status
