@@ -88,7 +88,7 @@ namespace rockfill::cases
                                   p_.integration,
                                   info.directory,
                                   info.seed,
-                                  StageControl{info.progress, nullptr},
+                                  StageControl{info.progress, nullptr, {}},
                                   specimen_);
       }
   }

@@ -172,7 +172,7 @@ TEST_CASE("oedometer generation: counts are consistent and the void ratio "
   cases::IntegrationParameters in;
   cases::Specimen              sp;
   const auto                   stages = cases::make_specimen(
-    p, g, in, "", 3, cases::StageControl{false, nullptr}, sp);
+    p, g, in, "", 3, cases::StageControl{false, nullptr, {}}, sp);
   REQUIRE(stages.size() >= 5);
   const auto &sim = sp.sim;
   const auto &pt  = sim.particles;
@@ -279,7 +279,7 @@ TEST_CASE("oedometer: a servo stage on unbonded disks reaches each target "
                                stol,
                                1e-2,
                                0.5,
-                               cases::StageControl{false, nullptr});
+                               cases::StageControl{false, nullptr, {}});
       INFO("target " << target << " Pa: " << st.note);
       CHECK(st.criterion_met);
       const auto &top = sim.walls[cases::top_wall];
