@@ -159,6 +159,14 @@ namespace rockfill::cases
       }
     out.end_time     = sim.time();
     out.wall_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    // a stage a limit ended says where it stood (stresses, ratio): the
+    // figures of the warning in summary.json
+    if (!out.criterion_met && status)
+      {
+        const std::string figures = status();
+        if (!figures.empty())
+          out.end_reason += " (" + figures + ")";
+      }
     bar.finish(sim.time(), out.steps, out.end_reason);
     // the warning first: it explains a failure of the check below
     warn_if_short(sim, out, control);
