@@ -79,7 +79,7 @@ namespace rockfill::cases
         posix_spawnattr_setpgroup(&attr, 0);
       }
     pid_t     pid = -1;
-    const int rc  = posix_spawn(&pid, args[0], &fa, &attr, args.data(), environ);
+    const int rc = posix_spawn(&pid, args[0], &fa, &attr, args.data(), environ);
     posix_spawnattr_destroy(&attr);
     posix_spawn_file_actions_destroy(&fa);
     if (rc != 0)

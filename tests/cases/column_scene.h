@@ -20,7 +20,8 @@ namespace rockfill::testing
   /// Writes column.txt and column.prm (`scene`: the column scene, or a
   /// changed copy of it) into `dir`.
   inline void
-  write_column_scene(const TempDir &dir, const std::string &scene = column_scene())
+  write_column_scene(const TempDir     &dir,
+                     const std::string &scene = column_scene())
   {
     dir.write("column.txt",
               slurp(ROCKFILL_SOURCE_DIR "/tests/cases/data/column.txt"));
