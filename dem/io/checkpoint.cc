@@ -23,8 +23,9 @@ namespace rockfill::dem
   {
     /// the first thing in a checkpoint: what it is and its layout version
     const std::string magic = "rockfill-dem-checkpoint";
-    /// 2: the contact law's index; 3: a frame with length and CRC-32
-    constexpr unsigned version = 3;
+    /// 2: the contact law's index; 3: a frame with length and CRC-32;
+    /// 4: the bond's centre distance of its last update (BondLoad2D::dist)
+    constexpr unsigned version = 4;
 
     /// The model of an archive whose frame was checked; Boost's and the
     /// allocator's complaints become CheckpointError.

@@ -141,7 +141,7 @@ namespace rockfill::dem
   void
   serialize(Archive &ar, BondLoad2D &l, const unsigned int)
   {
-    ar &l.fn &l.fs &l.m;
+    ar &l.fn &l.fs &l.m &l.dist;
   }
 
   template <class Archive>

@@ -23,13 +23,14 @@ namespace rockfill::dem
    */
   struct PairKinematics2D
   {
-    Vec<2> normal;  ///< n, from i to j
-    Vec<2> tangent; ///< t = (-n_y, n_x)
-    double overlap; ///< d, m (negative: a gap)
-    double arm_i;   ///< a_i = r_i - d/2, m
-    double arm_j;   ///< a_j = r_j - d/2, m
-    double vn;      ///< normal relative velocity, m/s (separating > 0)
-    double vt;      ///< tangential relative velocity, m/s
+    Vec<2> normal;   ///< n, from i to j
+    Vec<2> tangent;  ///< t = (-n_y, n_x)
+    double overlap;  ///< d, m (negative: a gap)
+    double distance; ///< |x_j - x_i|, m
+    double arm_i;    ///< a_i = r_i - d/2, m
+    double arm_j;    ///< a_j = r_j - d/2, m
+    double vn;       ///< normal relative velocity, m/s (separating > 0)
+    double vt;       ///< tangential relative velocity, m/s
   };
 
   /**
@@ -47,13 +48,14 @@ namespace rockfill::dem
                            const double  wj)
   {
     PairKinematics2D k;
-    k.normal  = n;
-    k.tangent = Vec<2>(-k.normal.y(), k.normal.x());
-    k.overlap = ri + rj - dist;
-    k.arm_i   = ri - 0.5 * k.overlap;
-    k.arm_j   = rj - 0.5 * k.overlap;
-    k.vn      = dv.dot(k.normal);
-    k.vt      = dv.dot(k.tangent) - (wi * k.arm_i + wj * k.arm_j);
+    k.normal   = n;
+    k.tangent  = Vec<2>(-k.normal.y(), k.normal.x());
+    k.overlap  = ri + rj - dist;
+    k.distance = dist;
+    k.arm_i    = ri - 0.5 * k.overlap;
+    k.arm_j    = rj - 0.5 * k.overlap;
+    k.vn       = dv.dot(k.normal);
+    k.vt       = dv.dot(k.tangent) - (wi * k.arm_i + wj * k.arm_j);
     return k;
   }
 

@@ -69,6 +69,9 @@ namespace rockfill::dem
     double fn = 0.0; ///< normal force, positive in tension, N
     double fs = 0.0; ///< shear force on the second member along t, N
     double m  = 0.0; ///< bending moment on the second member, N m
+    /// centre distance of the members at the last update, m; 0 = none
+    /// recorded yet (a new bond, or one restored from a specimen file)
+    double dist = 0.0;
   };
 
   /// Peak stresses of a bond and whether it broke in this update.
@@ -107,8 +110,9 @@ namespace rockfill::dem
    * (Potyondy & Cundall 2004; docs/physics.md §2).
    *
    * With the relative motion of the second member with respect to the
-   * first at the bond (vn separating positive, vt along t, dw = w_b - w_a):
-   *   Fn += kn A vn dt        (tension positive)
+   * first at the bond (dun the change of the centre distance over the
+   * step, separating positive; vt along t, dw = w_b - w_a):
+   *   Fn += kn A dun          (tension positive)
    *   Fs -= ks A vt dt
    *   M  -= kn I dw dt
    *   sigma = Fn/A + |M| R/I,  tau = |Fs|/A;
@@ -117,14 +121,14 @@ namespace rockfill::dem
    * Returns sigma/sigma_c and tau/tau_c in BondCheck2D::sigma, tau.
    */
   inline BondCheck2D
-  parallel_bond_2d(const double           vn,
+  parallel_bond_2d(const double           dun,
                    const double           vt,
                    const double           dw,
                    const double           dt,
                    const BondConstants2D &c,
                    BondLoad2D            &load)
   {
-    load.fn += c.kna * vn * dt;
+    load.fn += c.kna * dun;
     load.fs -= c.ksa * vt * dt;
     load.m -= c.kni * dw * dt;
     const double rs =
@@ -152,8 +156,13 @@ namespace rockfill::dem
                    const double         tau_c,
                    BondLoad2D          &load)
   {
-    BondCheck2D c = parallel_bond_2d(
-      vn, vt, dw, dt, BondConstants2D::of(kn, ks, s, sigma_c, tau_c), load);
+    BondCheck2D c =
+      parallel_bond_2d(vn * dt,
+                       vt,
+                       dw,
+                       dt,
+                       BondConstants2D::of(kn, ks, s, sigma_c, tau_c),
+                       load);
     c.sigma *= sigma_c;
     c.tau *= tau_c;
     return c;
@@ -261,7 +270,17 @@ namespace rockfill::dem
            const double            h,
            State                  &load)
     {
-      return parallel_bond_2d(g.vn, g.vt, dw, h, c, load);
+      // the normal increment is the change of the centre distance since
+      // the last update, not vn h: with a relative tangential velocity vt
+      // the centres move along chords and separate by about h^2 vt^2 /
+      // (2 d) per step, which vn h never sees; summed, that is a spurious
+      // normal load growing with time, energy fed into the bond (measured:
+      // a free, undamped grain spinning at 5 rad/s gained bond energy as
+      // t^2, docs/physics.md §2, "normal increment")
+      const double dun =
+        h > 0.0 && load.dist > 0.0 ? g.distance - load.dist : g.vn * h;
+      load.dist = g.distance;
+      return parallel_bond_2d(dun, g.vt, dw, h, c, load);
     }
 
     static BondMemberLoads2D

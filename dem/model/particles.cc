@@ -106,7 +106,9 @@ namespace rockfill::dem
 
   template <int dim>
   void
-  Particles<dim>::update_members(const unsigned b0, const unsigned b1)
+  Particles<dim>::update_members(const unsigned b0,
+                                 const unsigned b1,
+                                 const double   h)
   {
     for (unsigned b = b0; b < b1; ++b)
       {
@@ -123,18 +125,23 @@ namespace rockfill::dem
           {
             const V arm = turn(offset[m]);
             mx[m]       = x[b] + arm;
-            mv[m]       = v[b] + R::cross(w[b], arm); // v + w x r
-            mw[m]       = w[b];
+            // v + w x r(t - h), r(t - h) = r - h w x r to first order in
+            // w h: the relative velocity of two members of a rigidly turning
+            // pair is then w x (their separation at mid-step), with no
+            // first-order error a bond's shear increment would accumulate
+            // (docs/physics.md §3, "member velocity")
+            mv[m] = v[b] + R::cross(w[b], V(arm - h * R::cross(w[b], arm)));
+            mw[m] = w[b];
           }
       }
   }
 
   template <int dim>
   void
-  Particles<dim>::update_members()
+  Particles<dim>::update_members(const double h)
   {
     parallel_for(n_bodies(),
-                 [this](const unsigned b) { update_members(b, b + 1); });
+                 [this, h](const unsigned b) { update_members(b, b + 1, h); });
   }
 
   template <int dim>

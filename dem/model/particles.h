@@ -93,13 +93,18 @@ namespace rockfill::dem
       return member_begin[b + 1] - member_begin[b];
     }
 
-    /// Member positions, velocities and spins from the body state.
+    /// Member positions, velocities and spins from the body state. With
+    /// `half_step` h > 0 (after a position update by 2h), a member's
+    /// velocity is that of its material point at the middle of the step,
+    /// the time of the body velocity: v + w x r(t - h), with the arm r
+    /// turned back by w h (docs/physics.md §3, "member velocity"); h = 0
+    /// gives v + w x r.
     void
-    update_members();
+    update_members(double half_step = 0.0);
 
     /// The same for the bodies [b0, b1) only (one thread's share).
     void
-    update_members(unsigned b0, unsigned b1);
+    update_members(unsigned b0, unsigned b1, double half_step = 0.0);
 
     /// Body force and torque (about the body centroid) from member loads.
     void

@@ -452,7 +452,7 @@ namespace rockfill::dem
             thread_loads_.apply_received(t);
             particles.reduce_member_loads(b0, b1);
             integrate_bodies(particles, gravity, alpha, dt_prev, dt, b0, b1);
-            particles.update_members(b0, b1);
+            particles.update_members(b0, b1, 0.5 * dt);
           });
         thread_loads_.finish();
         profile_.seconds[StepProfile::integration] += seconds_since(t0);
@@ -476,7 +476,7 @@ namespace rockfill::dem
                               dt_prev_,
                               dt_,
                               diag);
-        particles.update_members();
+        particles.update_members(0.5 * dt_);
         profile_.seconds[StepProfile::integration] += seconds_since(t0);
       }
 

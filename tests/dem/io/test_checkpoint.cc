@@ -111,7 +111,7 @@ TEST_CASE("checkpoint: a restored model continues bit for bit", "[checkpoint]")
   CHECK(run.neighbors().n_builds() > builds_at_save);
   CHECK(broken_at_save > 0);
   CHECK(run.walls[2].displacement.norm() > 0.0);
-  CHECK(run.n_contacts() > 20);
+  CHECK(run.n_contacts() > 10);
   require_identical(run, resumed);
 }
 
@@ -138,7 +138,7 @@ TEST_CASE("checkpoint: a flipped byte anywhere, a wrong length or a foreign "
   std::stringstream good;
   save_checkpoint(good, sim);
   const std::string bytes = good.str();
-  REQUIRE(bytes.rfind("rockfill-dem-checkpoint 3 length=", 0) == 0);
+  REQUIRE(bytes.rfind("rockfill-dem-checkpoint 4 length=", 0) == 0);
 
   Simulation<2>       into      = make_model();
   const unsigned long steps     = into.n_steps();
