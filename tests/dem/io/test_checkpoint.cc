@@ -12,6 +12,7 @@
 
 #include <tests/dem/servo_box.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -92,8 +93,12 @@ TEST_CASE("checkpoint: a restored model continues bit for bit", "[checkpoint]")
   const auto broken_at_save = run.bonds()->n_broken();
 
   // the uninterrupted run goes on ...
+  unsigned long max_contacts = 0; // the count swings (1 to 30) step by step
   for (int k = 0; k < 20000; ++k)
-    run.step();
+    {
+      run.step();
+      max_contacts = std::max(max_contacts, run.n_contacts());
+    }
   // ... and a fresh model restored from the checkpoint does the same steps
   Simulation<2> resumed;
   load_checkpoint(file, resumed);
@@ -107,11 +112,12 @@ TEST_CASE("checkpoint: a restored model continues bit for bit", "[checkpoint]")
                      << " s, bonds " << run.bonds()->size() << "; builds "
                      << builds_at_save << " -> " << run.neighbors().n_builds()
                      << ", broken bonds " << broken_at_save << " -> "
-                     << run.bonds()->n_broken());
+                     << run.bonds()->n_broken() << ", contacts at most "
+                     << max_contacts << ", at the end " << run.n_contacts());
   CHECK(run.neighbors().n_builds() > builds_at_save);
   CHECK(broken_at_save > 0);
   CHECK(run.walls[2].displacement.norm() > 0.0);
-  CHECK(run.n_contacts() > 20);
+  CHECK(max_contacts > 20);
   require_identical(run, resumed);
 }
 
