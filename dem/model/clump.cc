@@ -44,6 +44,11 @@ namespace rockfill::dem
             p.centroid += mi * centres[i];
           }
         p.centroid /= p.mass;
+        // a single disk: its centre exactly (sum(m c)/sum(m) may differ from
+        // c in the last bit, and a zero offset lets the member update skip
+        // the rotation, dem/model/particles.cc)
+        if (centres.size() == 1)
+          p.centroid = centres[0];
         for (std::size_t i = 0; i < centres.size(); ++i)
           {
             const double mi = density * M_PI * radii[i] * radii[i] * t;

@@ -65,11 +65,22 @@ namespace rockfill::dem
     std::vector<V> centres;
     for (const V &o : offsets)
       centres.push_back(xb + o);
-    const unsigned b     = add_body(centres, radii, density);
-    const V        shift = x[b] - xb; // ~0 for offsets about the centroid
-    x[b]                 = xb;
-    for (unsigned m = member_begin[b]; m < member_begin[b + 1]; ++m)
-      offset[m] += shift;
+    const unsigned b = add_body(centres, radii, density);
+    if (offsets.size() == 1)
+      {
+        // a loose disk is its own centroid: at its member's centre, offset
+        // exactly 0 (a saved offset of round-off size becomes a shift of the
+        // body position by as much)
+        x[b]                    = xb + R::rotate(qb, offsets[0]);
+        offset[member_begin[b]] = V::Zero();
+      }
+    else
+      {
+        const V shift = x[b] - xb; // ~0 for offsets about the centroid
+        x[b]          = xb;
+        for (unsigned m = member_begin[b]; m < member_begin[b + 1]; ++m)
+          offset[m] += shift;
+      }
     q[b] = qb;
     v[b] = vb;
     w[b] = wb;
