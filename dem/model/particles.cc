@@ -120,24 +120,7 @@ namespace rockfill::dem
   Particles<dim>::update_members(const unsigned b0, const unsigned b1)
   {
     for (unsigned b = b0; b < b1; ++b)
-      {
-        const unsigned first = member_begin[b], last = member_begin[b + 1];
-        if (last - first == 1 && offset[first].squaredNorm() == 0.0)
-          {
-            mx[first] = x[b];
-            mv[first] = v[b];
-            mw[first] = w[b];
-            continue;
-          }
-        const auto turn = R::rotator(q[b]);
-        for (unsigned m = first; m < last; ++m)
-          {
-            const V arm = turn(offset[m]);
-            mx[m]       = x[b] + arm;
-            mv[m]       = v[b] + R::cross(w[b], arm); // v + w x r
-            mw[m]       = w[b];
-          }
-      }
+      update_members_of(b);
   }
 
   template <int dim>
@@ -152,27 +135,8 @@ namespace rockfill::dem
   void
   Particles<dim>::reduce_member_loads(const unsigned b0, const unsigned b1)
   {
-    // F = sum F_m;  M = sum (x_m - x_b) x F_m + sum M_m   (docs/physics.md §3)
     for (unsigned b = b0; b < b1; ++b)
-      {
-        const unsigned first = member_begin[b], last = member_begin[b + 1];
-        if (last - first == 1)
-          {
-            force[b] = mforce[first];
-            torque[b] =
-              mtorque[first] + R::cross(mx[first] - x[b], mforce[first]);
-            continue;
-          }
-        V       f = V::Zero();
-        Angular t = R::zero();
-        for (unsigned m = first; m < last; ++m)
-          {
-            f += mforce[m];
-            t += mtorque[m] + R::cross(mx[m] - x[b], mforce[m]);
-          }
-        force[b]  = f;
-        torque[b] = t;
-      }
+      reduce_member_loads_of(b);
   }
 
   template <int dim>

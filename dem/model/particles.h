@@ -97,6 +97,11 @@ namespace rockfill::dem
     void
     update_members();
 
+    /// The same for body b alone (inline: the fused body pass,
+    /// dem/solver/integrator.h).
+    void
+    update_members_of(unsigned b);
+
     /// The same for the bodies [b0, b1) only (one thread's share).
     void
     update_members(unsigned b0, unsigned b1);
@@ -104,6 +109,10 @@ namespace rockfill::dem
     /// Body force and torque (about the body centroid) from member loads.
     void
     reduce_member_loads();
+
+    /// The same for body b alone (inline, as update_members_of()).
+    void
+    reduce_member_loads_of(unsigned b);
 
     /// The same for the bodies [b0, b1) only (one thread's share).
     void
@@ -150,4 +159,49 @@ namespace rockfill::dem
     std::vector<V>        mforce;    ///< contact force on the member, N
     std::vector<Angular>  mtorque;   ///< torque about the member centre
   };
+
+  template <int dim>
+  inline void
+  Particles<dim>::update_members_of(const unsigned b)
+  {
+    const unsigned first = member_begin[b], last = member_begin[b + 1];
+    if (last - first == 1 && offset[first].squaredNorm() == 0.0)
+      {
+        mx[first] = x[b];
+        mv[first] = v[b];
+        mw[first] = w[b];
+        return;
+      }
+    const auto turn = R::rotator(q[b]);
+    for (unsigned m = first; m < last; ++m)
+      {
+        const V arm = turn(offset[m]);
+        mx[m]       = x[b] + arm;
+        mv[m]       = v[b] + R::cross(w[b], arm); // v + w x r
+        mw[m]       = w[b];
+      }
+  }
+
+  template <int dim>
+  inline void
+  Particles<dim>::reduce_member_loads_of(const unsigned b)
+  {
+    // F = sum F_m;  M = sum (x_m - x_b) x F_m + sum M_m   (docs/physics.md §3)
+    const unsigned first = member_begin[b], last = member_begin[b + 1];
+    if (last - first == 1)
+      {
+        force[b]  = mforce[first];
+        torque[b] = mtorque[first] + R::cross(mx[first] - x[b], mforce[first]);
+        return;
+      }
+    V       f = V::Zero();
+    Angular t = R::zero();
+    for (unsigned m = first; m < last; ++m)
+      {
+        f += mforce[m];
+        t += mtorque[m] + R::cross(mx[m] - x[b], mforce[m]);
+      }
+    force[b]  = f;
+    torque[b] = t;
+  }
 } // namespace rockfill::dem

@@ -94,18 +94,22 @@ namespace rockfill::dem
 
   template <>
   void
-  integrate_bodies<2>(Particles<2>  &p,
-                      const Vec<2>  &g,
-                      const double   alpha,
-                      const double   dt_prev,
-                      const double   dt,
-                      const unsigned b0,
-                      const unsigned b1)
+  advance_bodies<2>(Particles<2>  &p,
+                    const Vec<2>  &g,
+                    const double   alpha,
+                    const double   dt_prev,
+                    const double   dt,
+                    const unsigned b0,
+                    const unsigned b1)
   {
     const double     dt_mid    = 0.5 * (dt_prev + dt);
     const double     inv_scale = 1.0 / p.mass_scale;
     IntegrationTally unused;
     for (unsigned b = b0; b < b1; ++b)
-      advance_body_2d<false>(p, b, g, alpha, dt, dt_mid, inv_scale, unused);
+      {
+        p.reduce_member_loads_of(b);
+        advance_body_2d<false>(p, b, g, alpha, dt, dt_mid, inv_scale, unused);
+        p.update_members_of(b);
+      }
   }
 } // namespace rockfill::dem

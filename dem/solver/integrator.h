@@ -49,16 +49,21 @@ namespace rockfill::dem
 
   /**
    * The same step for the bodies [b0, b1) only, without tallies (one
-   * thread's share of a step that needs no diagnostics); the arithmetic of
-   * every body is that of integrate_bodies, so the results are identical.
+   * thread's share of a step that needs no diagnostics), fused with its
+   * neighbours in the step: each body's member loads are reduced to it
+   * (Particles::reduce_member_loads), it is advanced, and its members are
+   * updated (Particles::update_members), one body after the other, so that
+   * its data are read once. The arithmetic of every body is that of
+   * reduce_member_loads, integrate_bodies and update_members, so the
+   * results are identical.
    */
   template <int dim>
   void
-  integrate_bodies(Particles<dim> &p,
-                   const Vec<dim> &gravity,
-                   double          local_damping,
-                   double          dt_prev,
-                   double          dt,
-                   unsigned        b0,
-                   unsigned        b1);
+  advance_bodies(Particles<dim> &p,
+                 const Vec<dim> &gravity,
+                 double          local_damping,
+                 double          dt_prev,
+                 double          dt,
+                 unsigned        b0,
+                 unsigned        b1);
 } // namespace rockfill::dem

@@ -433,14 +433,14 @@ namespace rockfill::dem
       }
 
     IntegrationTally it;
-    if (T > 1 && !diag && post_force_hooks.empty())
+    if (!diag && post_force_hooks.empty())
       {
-        // one parallel pass over the bodies: each thread adds the loads
-        // that the others sent to its members, reduces its members' loads
-        // to its bodies, integrates those and updates their members, so
-        // that these data stay in one core's cache (dem/core/thread_loads.h).
-        // The arithmetic of every member and body is that of the serial path
-        // below.
+        // one pass over the bodies (in parallel with T > 1): each thread adds
+        // the loads that the others sent to its members, reduces its members'
+        // loads to its bodies, integrates those and updates their members,
+        // body by body, so that these data stay in one core's cache
+        // (dem/core/thread_loads.h). The arithmetic of every member and body
+        // is that of the path below.
         t0                     = Clock::now();
         const Vec<dim> gravity = settings.gravity;
         const double   alpha = settings.local_damping, dt_prev = dt_prev_,
@@ -450,9 +450,7 @@ namespace rockfill::dem
           thread_loads_.body_cuts(),
           [&](const unsigned t, const unsigned b0, const unsigned b1) {
             thread_loads_.apply_received(t);
-            particles.reduce_member_loads(b0, b1);
-            integrate_bodies(particles, gravity, alpha, dt_prev, dt, b0, b1);
-            particles.update_members(b0, b1);
+            advance_bodies(particles, gravity, alpha, dt_prev, dt, b0, b1);
           });
         thread_loads_.finish();
         profile_.seconds[StepProfile::integration] += seconds_since(t0);
