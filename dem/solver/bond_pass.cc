@@ -65,15 +65,23 @@ namespace rockfill::dem
         const unsigned lo  = loads.member_cut(t),
                        own = loads.member_cut(t + 1) - lo;
         BondTally pt; // local: stores through mf/mt cannot touch it
-        // local copies of the captured values (see dem/solver/contact_pass.cc)
+        // local copies of the captured values and of the bond arrays' data
+        // (see dem/solver/contact_pass.cc): the stores of a bond, some of
+        // them bytes, would otherwise reload them at every bond
         const V *const mx_ = mx, *const mv_ = mv;
         const double *const mw_ = mw, *const rad_ = rad;
-        const double dt_ = dt;
+        const double          dt_ = dt;
+        const unsigned *const a_ = a.data(), *const b_ = b.data();
+        const BondState *const               st_    = state.data();
+        unsigned char *const                 fresh_ = fresh.data();
+        const typename Law::Constants *const coef_  = coef.data();
+        typename Law::State *const           load_  = load.data();
+        double *const                        ratio_ = set.stress_ratio.data();
         for (unsigned k = k0; k < k1; ++k)
           {
-            if (state[k] != BondState::intact)
+            if (st_[k] != BondState::intact)
               continue;
-            const unsigned ia = a[k], ib = b[k];
+            const unsigned ia = a_[k], ib = b_[k];
             const V        d    = mx_[ib] - mx_[ia];
             const double   dist = d.norm();
             // n = d*(1/|d|), not d/|d|: the rounding the bond pass has always
@@ -87,10 +95,10 @@ namespace rockfill::dem
                                        mw_[ia],
                                        mw_[ib]);
             const double dw                  = mw_[ib] - mw_[ia];
-            const double h                   = fresh[k] ? 0.0 : dt_;
-            fresh[k]                         = 0;
-            const typename Law::Constants &c = coef[k];
-            typename Law::State           &l = load[k];
+            const double h                   = fresh_[k] ? 0.0 : dt_;
+            fresh_[k]                        = 0;
+            const typename Law::Constants &c = coef_[k];
+            typename Law::State           &l = load_[k];
             const BondCheck2D              r = Law::update(c, g, dw, h, l);
             if (r.state != BondState::intact)
               {
@@ -104,7 +112,7 @@ namespace rockfill::dem
                 continue;
               }
             const double ratio        = std::max(r.sigma, r.tau);
-            set.stress_ratio[k]       = ratio;
+            ratio_[k]                 = ratio;
             pt.max_stress_ratio       = std::max(pt.max_stress_ratio, ratio);
             const BondMemberLoads2D f = Law::loads(g, l);
             if (!decltype(split)::value || ib - lo < own)
