@@ -65,11 +65,22 @@ namespace rockfill::dem
     std::vector<V> centres;
     for (const V &o : offsets)
       centres.push_back(xb + o);
-    const unsigned b     = add_body(centres, radii, density);
-    const V        shift = x[b] - xb; // ~0 for offsets about the centroid
-    x[b]                 = xb;
-    for (unsigned m = member_begin[b]; m < member_begin[b + 1]; ++m)
-      offset[m] += shift;
+    const unsigned b = add_body(centres, radii, density);
+    if (offsets.size() == 1)
+      {
+        // a loose disk is its own centroid: at its member's centre, offset
+        // exactly 0 (a saved offset of round-off size becomes a shift of the
+        // body position by as much)
+        x[b]                    = xb + R::rotate(qb, offsets[0]);
+        offset[member_begin[b]] = V::Zero();
+      }
+    else
+      {
+        const V shift = x[b] - xb; // ~0 for offsets about the centroid
+        x[b]          = xb;
+        for (unsigned m = member_begin[b]; m < member_begin[b + 1]; ++m)
+          offset[m] += shift;
+      }
     q[b] = qb;
     v[b] = vb;
     w[b] = wb;
@@ -111,29 +122,7 @@ namespace rockfill::dem
                                  const double   h)
   {
     for (unsigned b = b0; b < b1; ++b)
-      {
-        const unsigned first = member_begin[b], last = member_begin[b + 1];
-        if (last - first == 1 && offset[first].squaredNorm() == 0.0)
-          {
-            mx[first] = x[b];
-            mv[first] = v[b];
-            mw[first] = w[b];
-            continue;
-          }
-        const auto turn = R::rotator(q[b]);
-        for (unsigned m = first; m < last; ++m)
-          {
-            const V arm = turn(offset[m]);
-            mx[m]       = x[b] + arm;
-            // v + w x r(t - h), r(t - h) = r - h w x r to first order in
-            // w h: the relative velocity of two members of a rigidly turning
-            // pair is then w x (their separation at mid-step), with no
-            // first-order error a bond's shear increment would accumulate
-            // (docs/physics.md §3, "member velocity")
-            mv[m] = v[b] + R::cross(w[b], V(arm - h * R::cross(w[b], arm)));
-            mw[m] = w[b];
-          }
-      }
+      update_members_of(b, h);
   }
 
   template <int dim>
@@ -148,27 +137,8 @@ namespace rockfill::dem
   void
   Particles<dim>::reduce_member_loads(const unsigned b0, const unsigned b1)
   {
-    // F = sum F_m;  M = sum (x_m - x_b) x F_m + sum M_m   (docs/physics.md §3)
     for (unsigned b = b0; b < b1; ++b)
-      {
-        const unsigned first = member_begin[b], last = member_begin[b + 1];
-        if (last - first == 1)
-          {
-            force[b] = mforce[first];
-            torque[b] =
-              mtorque[first] + R::cross(mx[first] - x[b], mforce[first]);
-            continue;
-          }
-        V       f = V::Zero();
-        Angular t = R::zero();
-        for (unsigned m = first; m < last; ++m)
-          {
-            f += mforce[m];
-            t += mtorque[m] + R::cross(mx[m] - x[b], mforce[m]);
-          }
-        force[b]  = f;
-        torque[b] = t;
-      }
+      reduce_member_loads_of(b);
   }
 
   template <int dim>
