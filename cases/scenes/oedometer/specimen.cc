@@ -194,13 +194,24 @@ namespace rockfill::cases
     bind_parameter(prm,
                    "preparation damping ratio",
                    prep.damping,
-                   "Viscous normal damping ratio of the contacts during "
-                   "preparation only (a numerical aid): with bonds 5000 "
+                   "Viscous normal damping ratio of the contacts and the "
+                   "walls during preparation only (a numerical aid): with "
+                   "bonds 5000 "
                    "times softer than the contacts (9e6 against 5e10 N/m) "
                    "clumps rattle against their neighbours like impact "
                    "oscillators, which local damping hardly damps (measured: "
                    "unbalanced forces 100 times a clump's weight after 0.2 s)",
                    Patterns::Double(0.0, 0.99));
+    bind_parameter(
+      prm,
+      "preparation local damping",
+      prep.local_damping,
+      "Cundall's local damping coefficient alpha during preparation "
+      "(integration/local damping is the test's). Without friction it "
+      "acts like a sliding friction of alpha times the fluctuating "
+      "contact forces and holds back the rearrangement towards rest "
+      "(docs/physics.md §1, \"local damping without friction\")",
+      Patterns::Double(0.0, 0.99));
     bind_parameter(
       prm,
       "preparation density scaling",
@@ -452,6 +463,11 @@ namespace rockfill::cases
         exo.particles.add_disk(pack.centres[i], pack.radii[i], p.density);
       set_cell_walls(
         exo, p.width, p.height, p.prep.wall_kn, p.prep.lateral_kn, 0.0);
+      // the walls' dashpot as well: with the small preparation local
+      // damping a disk bouncing on an undamped wall keeps a restitution of
+      // sqrt((1 - alpha)/(1 + alpha)) = 0.90 (docs/physics.md §1)
+      for (auto &w : exo.walls)
+        w.damping_n = p.prep.damping;
       // no shear stiffness, no friction in the paper
       dem::LinearContact &prep_law = exo.contact.linear();
       prep_law.kn                  = p.prep.contact_kn;
@@ -459,6 +475,7 @@ namespace rockfill::cases
       prep_law.friction            = p.prep.friction;
       prep_law.damping_n           = p.prep.damping;
       exo.settings                 = integration.settings();
+      exo.settings.local_damping   = p.prep.local_damping;
       exo.initialise();
     }
 
@@ -676,8 +693,9 @@ namespace rockfill::cases
             top.a.y() = top.b.y() = y_max + 0.01 * p.d_min;
         }
       sim.contact              = exo.contact;
-      sim.settings             = integration.settings();
-      sim.particles.mass_scale = p.prep.density_scaling;
+      sim.settings               = integration.settings();
+      sim.settings.local_damping = p.prep.local_damping;
+      sim.particles.mass_scale   = p.prep.density_scaling;
       sim.initialise();
       return "replace exo-disks by grains (" +
              std::to_string(sim.particles.n_bodies()) + " clumps, " +

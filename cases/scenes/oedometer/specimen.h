@@ -89,6 +89,7 @@ namespace rockfill::cases
       double contact_ks       = 0.0;
       double friction         = 0.0;
       double damping          = 0.3; ///< viscous normal damping ratio
+      double local_damping    = 0.1; ///< Cundall's alpha while preparing
       double density_scaling  = 1.0; ///< inertial mass factor
       double wall_kn          = 5e8;
       double lateral_kn       = 5e7;

@@ -258,6 +258,41 @@ TEST_CASE("oedometer generation: counts are consistent and the void ratio "
   CHECK((a_cell - sp.exo_area()) / sp.exo_area() < e_area);
 }
 
+TEST_CASE("oedometer generation: the frictionless preparation comes to "
+          "rest by its criterion, never by its time limit",
+          "[oedometer]")
+{
+  // The paper's preparation (contacts 5e10 N/m without shear stiffness or
+  // friction, bonds 9e6 N/m) with the default preparation damping. With
+  // the test's local damping 0.7 in the preparation as well, the grain
+  // cycling of this specimen creeps until its 0.5 s limit with the
+  // unbalanced ratio near 0.1 (docs/physics.md §1, "local damping without
+  // friction"); with 0.1 it stops on its criterion: the stress within 5 %
+  // of 5 kPa on both platens and the unbalanced ratio below 1e-2.
+  cases::SpecimenParameters p;
+  p.width    = 0.09;
+  p.height   = 0.08;
+  p.n_grains = 8;
+  cases::GrainSceneParameters g;
+  g.enabled = true;
+  cases::IntegrationParameters in; // the test's local damping, 0.7
+  REQUIRE(in.local_damping == 0.7);
+  cases::Specimen sp;
+  const auto      stages = cases::make_specimen(
+    p, g, in, "", 3, cases::StageControl{false, nullptr, {}}, sp);
+  REQUIRE(stages.size() >= 5);
+  for (const auto &st : stages)
+    {
+      INFO(st.name << ": " << st.note);
+      CHECK(st.criterion_met);
+    }
+  sp.sim.request_diagnostics();
+  sp.sim.step();
+  CHECK(sp.sim.diagnostics().unbalanced_ratio < p.prep.ratio_tolerance);
+  CHECK(sp.sim.settings.local_damping == p.prep.local_damping);
+  CHECK(sp.bonds_broken_in_preparation == 0);
+}
+
 TEST_CASE("oedometer: a servo stage on unbonded disks reaches each target "
           "stress; with frictionless side walls the bottom platen carries "
           "the top load plus the weight",
