@@ -692,7 +692,7 @@ namespace rockfill::cases
           if (y_max < top.a.y())
             top.a.y() = top.b.y() = y_max + 0.01 * p.d_min;
         }
-      sim.contact              = exo.contact;
+      sim.contact                = exo.contact;
       sim.settings               = integration.settings();
       sim.settings.local_damping = p.prep.local_damping;
       sim.particles.mass_scale   = p.prep.density_scaling;
