@@ -341,7 +341,10 @@ TEST_CASE("oedometer_small end to end: stresses in order, unloading "
       "/cases/oedometer_small.prm' --output '" + out +
       "' --set 'specimen/number of grains=14' --set specimen/width=0.11"
                         " --set specimen/height=0.1 --set 'loading/stresses=1e5, 3e5, 1e5'"
-                        " --set 'loading/chain stresses=1e5, 3e5' --set output/progress=false",
+                        " --set 'loading/chain stresses=1e5, 3e5' --set output/progress=false"
+      // the specimen starts at rest: its three stages take
+      // about 10 ms, so a row every 0.2 ms
+      " --set 'recording/history interval=2e-4'",
     tmp);
   INFO(r.err);
   REQUIRE(r.status == 0);
