@@ -263,12 +263,12 @@ TEST_CASE("oedometer generation: the frictionless preparation comes to "
           "[oedometer]")
 {
   // The paper's preparation (contacts 5e10 N/m without shear stiffness or
-  // friction, bonds 9e6 N/m) with the default preparation damping. With
-  // the test's local damping 0.7 in the preparation as well, the grain
-  // cycling of this specimen creeps until its 0.5 s limit with the
-  // unbalanced ratio near 0.1 (docs/physics.md §1, "local damping without
-  // friction"); with 0.1 it stops on its criterion: the stress within 5 %
-  // of 5 kPa on both platens and the unbalanced ratio below 1e-2.
+  // friction, bonds 9e6 N/m) with the default preparation damping: local
+  // damping 0.1 and the viscous dashpot on contacts and walls. Without the
+  // walls' dashpot the exo-disk settling of this specimen ends at its 0.5 s
+  // limit (disks bouncing on the platen with a restitution of 0.9; with the
+  // test's local damping 0.7 as well); every stage must end by its
+  // criterion (docs/measurements/2026-12-18-preparation-at-rest.md).
   cases::SpecimenParameters p;
   p.width    = 0.09;
   p.height   = 0.08;
