@@ -74,6 +74,24 @@ namespace
     return sim;
   }
 
+  /// An 8-grain specimen in a 0.09 m x 0.08 m cell, generated with the
+  /// default preparation (seed 3); `max_duration` > 0 shortens its stages.
+  std::vector<cases::PipelineStage>
+  small_specimen(cases::Specimen &sp, const double max_duration = 0.0)
+  {
+    cases::SpecimenParameters p;
+    p.width    = 0.09;
+    p.height   = 0.08;
+    p.n_grains = 8;
+    if (max_duration > 0.0)
+      p.prep.max_duration = max_duration;
+    cases::GrainSceneParameters g;
+    g.enabled = true;
+    const cases::IntegrationParameters in; // the test's, local damping 0.7
+    return cases::make_specimen(
+      p, g, in, "", 3, cases::StageControl{false, nullptr, {}}, sp);
+  }
+
   double
   total_weight(const dem::Simulation<2> &sim)
   {
@@ -162,17 +180,9 @@ TEST_CASE("oedometer generation: counts are consistent and the void ratio "
           "agrees with a rasterised one",
           "[oedometer]")
 {
-  cases::SpecimenParameters p;
-  p.width             = 0.09;
-  p.height            = 0.08;
-  p.n_grains          = 8;
-  p.prep.max_duration = 0.05; // a short cycling: counts and geometry only
-  cases::GrainSceneParameters g;
-  g.enabled = true;
-  cases::IntegrationParameters in;
-  cases::Specimen              sp;
-  const auto                   stages = cases::make_specimen(
-    p, g, in, "", 3, cases::StageControl{false, nullptr, {}}, sp);
+  cases::Specimen sp;
+  // a short cycling: counts and geometry only
+  const auto stages = small_specimen(sp, 0.05);
   REQUIRE(stages.size() >= 5);
   const auto &sim = sp.sim;
   const auto &pt  = sim.particles;
@@ -269,17 +279,12 @@ TEST_CASE("oedometer generation: the frictionless preparation comes to "
   // limit (disks bouncing on the platen with a restitution of 0.9; with the
   // test's local damping 0.7 as well); every stage must end by its
   // criterion (docs/measurements/2026-12-18-preparation-at-rest.md).
-  cases::SpecimenParameters p;
-  p.width    = 0.09;
-  p.height   = 0.08;
-  p.n_grains = 8;
-  cases::GrainSceneParameters g;
-  g.enabled = true;
-  cases::IntegrationParameters in; // the test's local damping, 0.7
+  const cases::SpecimenParameters    p;  // the defaults small_specimen uses
+  const cases::IntegrationParameters in; // the test's
   REQUIRE(in.local_damping == 0.7);
+  REQUIRE(p.prep.local_damping == 0.1);
   cases::Specimen sp;
-  const auto      stages = cases::make_specimen(
-    p, g, in, "", 3, cases::StageControl{false, nullptr, {}}, sp);
+  const auto      stages = small_specimen(sp);
   REQUIRE(stages.size() >= 5);
   for (const auto &st : stages)
     {
