@@ -196,11 +196,11 @@ namespace rockfill::cases
                    prep.damping,
                    "Viscous normal damping ratio of the contacts and the "
                    "walls during preparation only (a numerical aid): with "
-                   "bonds 5000 "
-                   "times softer than the contacts (9e6 against 5e10 N/m) "
-                   "clumps rattle against their neighbours like impact "
-                   "oscillators, which local damping hardly damps (measured: "
-                   "unbalanced forces 100 times a clump's weight after 0.2 s)",
+                   "bonds 5000 times softer than the contacts (9e6 against "
+                   "5e10 N/m) clumps rattle against their neighbours like "
+                   "impact oscillators, which local damping hardly damps "
+                   "(measured: unbalanced forces 100 times a clump's weight "
+                   "after 0.2 s)",
                    Patterns::Double(0.0, 0.99));
     bind_parameter(
       prm,
@@ -434,6 +434,17 @@ namespace rockfill::cases
               ""};
     }
 
+    /// The time-loop settings of every generated preparation stage: the
+    /// scene's, with the preparation's own local damping
+    dem::SimulationSettings<2>
+    preparation_settings(const SpecimenParameters    &p,
+                         const IntegrationParameters &integration)
+    {
+      dem::SimulationSettings<2> s = integration.settings();
+      s.local_damping              = p.prep.local_damping;
+      return s;
+    }
+
     /// 1. random exo-disks at `placement size factor` of their radii
     void
     place_exo_disks(const SpecimenParameters    &p,
@@ -474,8 +485,7 @@ namespace rockfill::cases
       prep_law.ks                  = p.prep.contact_ks;
       prep_law.friction            = p.prep.friction;
       prep_law.damping_n           = p.prep.damping;
-      exo.settings                 = integration.settings();
-      exo.settings.local_damping   = p.prep.local_damping;
+      exo.settings                 = preparation_settings(p, integration);
       exo.initialise();
     }
 
@@ -692,10 +702,9 @@ namespace rockfill::cases
           if (y_max < top.a.y())
             top.a.y() = top.b.y() = y_max + 0.01 * p.d_min;
         }
-      sim.contact                = exo.contact;
-      sim.settings               = integration.settings();
-      sim.settings.local_damping = p.prep.local_damping;
-      sim.particles.mass_scale   = p.prep.density_scaling;
+      sim.contact              = exo.contact;
+      sim.settings             = preparation_settings(p, integration);
+      sim.particles.mass_scale = p.prep.density_scaling;
       sim.initialise();
       return "replace exo-disks by grains (" +
              std::to_string(sim.particles.n_bodies()) + " clumps, " +
