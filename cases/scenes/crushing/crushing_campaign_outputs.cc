@@ -10,7 +10,7 @@ namespace rockfill::cases
 {
   namespace
   {
-    /// The paper's Tables 1 and 2 (shared/reference/paper-data.md).
+    /// The source paper's Tables 1 and 2, as printed there.
     struct PaperClass
     {
       double d_min, d_max, sigma0, m, d30;
