@@ -77,7 +77,9 @@ namespace rockfill::coupling
     stats.max_relaxation_factor  = omega0;
     // The hook holds a copy of `self`: after ~Coupler it finds null.
     std::shared_ptr<Coupler *> slot = self;
-    sim.post_force_hooks.push_back([slot](dem::Simulation<2> &s) {
+    // a wall hook: the coupler reads the facets' loads and moves the
+    // facets, never the members, so the DEM step keeps its fused body pass
+    sim.wall_hooks.push_back([slot](dem::Simulation<2> &s) {
       if (*slot != nullptr)
         (*slot)->on_post_force(s);
     });

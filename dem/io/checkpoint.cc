@@ -95,6 +95,7 @@ namespace rockfill::dem
     // the hooks belong to the caller's model, the state to the file
     restored.post_force_hooks  = std::move(sim.post_force_hooks);
     restored.end_of_step_hooks = std::move(sim.end_of_step_hooks);
+    restored.wall_hooks        = std::move(sim.wall_hooks);
     sim                        = std::move(restored);
   }
 } // namespace rockfill::dem

@@ -479,6 +479,8 @@ namespace rockfill::dem
       }
 
     t0 = Clock::now();
+    for (auto &h : wall_hooks)
+      h(*this);
     for (auto &w : walls)
       w.update_servo(dt_);
     for (auto &w : walls)

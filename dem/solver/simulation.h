@@ -126,9 +126,12 @@ namespace rockfill::dem
    *      half the skin (and recompute the critical step);
    *   2. contact forces of step n on members and walls, then bond forces
    *      (bonds break here);
-   *   3. post-force hooks (coupling, observers that need the loads);
+   *   3. post-force hooks (observers that need the member loads);
    *   4. member loads -> body force and torque; leapfrog with damping;
-   *   5. servo update and motion of the walls; members from their bodies;
+   *      members from their bodies;
+   *   5. wall hooks (coupling: they read the walls' loads of step n and
+   *      set the walls' motion), then the servo update and motion of the
+   *      walls;
    *   6. end-of-step hooks.
    */
   template <int dim>
@@ -143,6 +146,12 @@ namespace rockfill::dem
     SimulationSettings<dim> settings;
     Watchdog<dim>           watchdog;
     std::vector<Hook>       post_force_hooks, end_of_step_hooks;
+    /// Hooks that read only the walls' loads of the step (Wall::force,
+    /// contact_loads, stiffness, n_contacts) and change only walls, never
+    /// the bodies or members: they run after the bodies have moved, so the
+    /// step keeps its one fused body pass (unlike post_force_hooks), with
+    /// the same arithmetic as if they ran before it.
+    std::vector<Hook> wall_hooks;
 
     /**
      * Builds the lists and fixes the time step. Throws SimulationError if

@@ -54,13 +54,13 @@ TEST_CASE("packed specimen in FE walls: DEM force == FE load at every "
     coupler.add_wall(*b, law(kn, kn, 0.3));
 
   // The test's own sums of the segments' forces over each interval
-  // (hook after the coupler's), compared with the FE load totals at every
-  // exchange.
+  // (a wall hook, as the coupler's, and after it), compared with the FE
+  // load totals at every exchange.
   std::vector<Vec2> sums(bodies.size(), Vec2::Zero());
   unsigned int      steps = 0;
   unsigned long     seen  = 0;
   double            worst = 0, worst_abs = 0;
-  sim.post_force_hooks.push_back([&](dem::Simulation<2> &s) {
+  sim.wall_hooks.push_back([&](dem::Simulation<2> &s) {
     for (unsigned int i = 0; i < coupler.n_walls(); ++i)
       for (const unsigned int w : coupler.wall(i).wall_indices())
         sums[i] += s.walls[w].force;

@@ -752,6 +752,17 @@ namespace rockfill::cases
             std::to_string(bal.reactions.y()));
     c.set("exchange_wall_clock_s", st.total_exchange_time_s);
     c.set("fe_solve_wall_clock_s", st.total_fe_solve_time_s);
+    // the FE cost per exchange and the exchanges' share of the loading
+    // schedule's wall clock (results/throughput, written before this)
+    const double n_ex = std::max(1.0, static_cast<double>(st.n_exchanges));
+    c.set("exchange_wall_clock_per_exchange_s",
+          st.total_exchange_time_s / n_ex);
+    c.set("fe_solve_wall_clock_per_exchange_s",
+          st.total_fe_solve_time_s / n_ex);
+    const Json &loading = ctx.results()["throughput"]["wall_clock_s"].get();
+    if (loading.is_number() && loading.get<double>() > 0.0)
+      c.set("exchange_share_of_loading_wall_clock",
+            st.total_exchange_time_s / loading.get<double>());
 
     // key figures at the peak stage: the compliance study's table
     JsonNode r        = ctx.results();
