@@ -200,3 +200,44 @@ TEST_CASE("threads: owner-computes accumulation of member loads by hand",
   CHECK(loads.member_cut(2) == 10);
   loads.finish();
 }
+
+TEST_CASE("threads: a wall hook after the fused body pass computes what the "
+          "same hook computes as a post-force hook",
+          "[threads]")
+{
+  // The hook reads the walls' loads of the step and moves a wall, as the
+  // FE coupler does (dem/solver/simulation.h, wall_hooks). As a post-force
+  // hook it sends the step down the serial path, as a wall hook it runs
+  // after the fused body pass; neither touches the bodies, so the two runs
+  // must agree bit for bit, at two threads.
+  struct Hooked
+  {
+    std::vector<Vec<2>> x;
+    std::vector<double> top_force; // what the hook saw, step by step
+  };
+  const auto hooked = [](const bool as_wall_hook) {
+    set_n_threads(2);
+    Simulation<2> sim = make_model();
+    Hooked        h;
+    auto          hook = [&h](Simulation<2> &s) {
+      h.top_force.push_back(s.walls[2].force.y());
+      // the bottom wall slides with the top wall's load: 1e-9 m/s per N
+      s.walls[0].velocity = Vec<2>(1e-9 * s.walls[2].force.y(), 0.0);
+    };
+    if (as_wall_hook)
+      sim.wall_hooks.push_back(hook);
+    else
+      sim.post_force_hooks.push_back(hook);
+    for (unsigned s = 0; s < 1000; ++s)
+      sim.step();
+    set_n_threads(1);
+    h.x = sim.particles.x;
+    return h;
+  };
+  const Hooked post = hooked(false), wall = hooked(true);
+  REQUIRE(post.top_force.size() == 1000);
+  REQUIRE(wall.top_force.size() == 1000);
+  CHECK(std::abs(post.top_force.back()) > 0.0); // the hook saw a load
+  CHECK(post.top_force == wall.top_force);
+  CHECK(post.x == wall.x);
+}
