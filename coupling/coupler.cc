@@ -81,7 +81,7 @@ namespace rockfill::coupling
     // facets, never the members, so the DEM step keeps its fused body pass
     sim.wall_hooks.push_back([slot](dem::Simulation<2> &s) {
       if (*slot != nullptr)
-        (*slot)->on_post_force(s);
+        (*slot)->on_walls_loaded(s);
     });
   }
 
@@ -149,7 +149,7 @@ namespace rockfill::coupling
   }
 
   void
-  Coupler::on_post_force(dem::Simulation<2> &s)
+  Coupler::on_walls_loaded(dem::Simulation<2> &s)
   {
     const double dt = s.time_step();
     for (auto &w : walls)

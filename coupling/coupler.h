@@ -37,8 +37,9 @@ namespace rockfill::coupling
    * nothing and the facets stay where they are. Walls of the simulation
    * must not be erased or reordered once a body is coupled (checked).
    *
-   * **Scheme.** The coupler runs in a post-force hook of every DEM step n
-   * (after the contact forces, before the integration):
+   * **Scheme.** The coupler runs in a wall hook of every DEM step n
+   * (dem::Simulation::wall_hooks: after the force passes and the bodies'
+   * integration, before the walls move; it reads and moves walls only):
    *   1. every FeWall accumulates the contact loads of step n on its facets;
    *   2. after `exchange interval` steps (an exchange k): each body gets the
    *      mean of the loads over the interval as consistent nodal loads and
@@ -127,8 +128,8 @@ namespace rockfill::coupling
     /// Called after every exchange (logging, tests).
     using ExchangeHook = std::function<void(const Coupler &)>;
 
-    /// @brief Validates @p parameters and adds the coupler's post-force
-    /// hook to @p sim.
+    /// @brief Validates @p parameters and adds the coupler's wall hook to
+    /// @p sim.
     Coupler(dem::Simulation<2> &sim, const CouplingParameters &parameters);
 
     ~Coupler();
@@ -219,7 +220,7 @@ namespace rockfill::coupling
 
   private:
     void
-    on_post_force(dem::Simulation<2> &sim);
+    on_walls_loaded(dem::Simulation<2> &sim);
     void
     exchange(dem::Simulation<2> &sim);
 
