@@ -3,7 +3,7 @@
 #   input/   scene files, parameters, input errors
 #   io/      summary.json, CSV, output folder, plots, progress
 #   run/     stages, servo and hold, run checkpoints, stop signals
-#   stats/   Weibull statistics
+#   stats/   Weibull and ensemble statistics
 #   scenes/  one folder per scene type; registry.cc holds their names
 #   study/   the study runner (error against run time)
 #   app/     the command line, one file per command
@@ -26,6 +26,7 @@ add_library(rockfill_cases_core STATIC
   run/checkpointing.cc
   run/output_checks.cc
   run/servo_hold.cc
+  stats/ensemble.cc
   stats/weibull.cc
 )
 target_include_directories(rockfill_cases_core PUBLIC ${CMAKE_SOURCE_DIR})
@@ -72,6 +73,7 @@ add_library(rockfill_cases STATIC
   app/weibull_command.cc
   scenes/registry.cc
   study/study.cc
+  study/study_ensemble.cc
   study/study_errors.cc
   study/study_file.cc
   study/study_metrics.cc

@@ -91,10 +91,16 @@ namespace rockfill::cases
     void
     announce(const Study &st, const bool timed)
     {
-      std::cout << "rockfill study: " << st.variants.size() << " variants of "
-                << st.base_scene << " (" << st.base_type << "), reference '"
-                << st.reference << "', metric " << st.metric << " ("
-                << st.measure << ")\nrockfill study: "
+      std::cout << "rockfill study: "
+                << (st.ensemble() ?
+                      std::to_string(st.groups.size()) + " variants x " +
+                        std::to_string(st.replicates) + " replicates (" +
+                        st.replicate_mode + ", " +
+                        std::to_string(st.variants.size()) + " runs)" :
+                      std::to_string(st.variants.size()) + " variants")
+                << " of " << st.base_scene << " (" << st.base_type
+                << "), reference '" << st.reference << "', metric " << st.metric
+                << " (" << st.measure << ")\nrockfill study: "
                 << (timed ?
                       "variants run one at a time, so that their wall-clocks "
                       "are comparable" :

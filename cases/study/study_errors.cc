@@ -196,12 +196,21 @@ namespace rockfill::cases::study
                          signal_name(st.stop_signal) + " before it started" :
                        std::string("the study stopped before it started");
       }
-    const Variant &ref = st.variants[st.ref_index];
     for (std::size_t k = 0; k < st.variants.size(); ++k)
       {
         Variant &v = st.variants[k];
         if (!v.ok)
           continue; // its status and reason say why
+        if (st.ensemble())
+          for (const auto &key : st.scalars)
+            v.values[key] = json_number(summaries[k], key);
+        if (v.reference_run == Variant::npos)
+          {
+            v.error_failure = "the reference variant has no replicate " +
+                              std::to_string(v.replicate + 1);
+            continue;
+          }
+        const Variant &ref = st.variants[v.reference_run];
         if (!ref.ok && st.metric != "analytic")
           {
             v.error_failure =
@@ -213,7 +222,7 @@ namespace rockfill::cases::study
             if (st.metric == "curve")
               curve_errors(st, folder(ref), folder(v), v);
             else if (st.metric == "scalars")
-              scalar_errors(st, summaries[k], summaries[st.ref_index], v);
+              scalar_errors(st, summaries[k], summaries[v.reference_run], v);
             else
               analytic_error(st, summaries[k], v);
           }

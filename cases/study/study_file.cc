@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -59,28 +60,20 @@ namespace rockfill::cases::study
       return out;
     }
 
-    const std::set<std::string> study_keys = {"base scene",
-                                              "reference",
-                                              "metric",
-                                              "error measure",
-                                              "history file",
-                                              "stages file",
-                                              "strain column",
-                                              "stress column",
-                                              "stage column",
-                                              "target column",
-                                              "scalars",
-                                              "value key",
-                                              "analytic key",
-                                              "parallel jobs",
-                                              "variant plots",
-                                              "output directory",
-                                              "name"};
+    const std::set<std::string> study_keys = {
+      "base scene",   "reference",     "metric",         "error measure",
+      "history file", "stages file",   "strain column",  "stress column",
+      "stage column", "target column", "scalars",        "value key",
+      "analytic key", "parallel jobs", "variant plots",  "output directory",
+      "name",         "replicates",    "replicate mode", "seed"};
 
     /// The parameters of subsection study as given, and where.
     struct StudySettings
     {
       std::map<std::string, std::string> values, origin;
+      /// 'set replicates = N' of a variant: its text and where
+      std::map<std::string, std::pair<std::string, std::string>>
+        variant_replicates;
 
       std::string
       get(const std::string &key, const std::string &fallback) const
@@ -159,32 +152,41 @@ namespace rockfill::cases::study
       return out;
     }
 
-    /// An override of variant `name` (the variant made on its first one).
+    /// Variant `name`, made on its first statement.
+    Variant &
+    variant_named(const std::string &name,
+                  const std::string &origin,
+                  Study             &st,
+                  ErrorList         &errors)
+    {
+      auto it = std::find_if(st.variants.begin(),
+                             st.variants.end(),
+                             [&](const Variant &v) { return v.name == name; });
+      if (it != st.variants.end())
+        return *it;
+      const std::string problem = variant_name_problem(name);
+      if (!problem.empty())
+        errors.add(origin + ": variant name '" + printable(name) + "' " +
+                   problem +
+                   "; allowed: printable characters except '/' and "
+                   "'\\', not starting with '.' (the name gives the "
+                   "variant's folder under variants/)");
+      st.variants.push_back({});
+      st.variants.back().name = name;
+      return st.variants.back();
+    }
+
+    /// An override of variant `name`.
     void
     add_variant_override(const Assignment  &a,
                          const std::string &name,
                          Study             &st,
                          ErrorList         &errors)
     {
-      auto it = std::find_if(st.variants.begin(),
-                             st.variants.end(),
-                             [&](const Variant &v) { return v.name == name; });
-      if (it == st.variants.end())
-        {
-          const std::string problem = variant_name_problem(name);
-          if (!problem.empty())
-            errors.add(a.origin + ": variant name '" + printable(name) + "' " +
-                       problem +
-                       "; allowed: printable characters except '/' and "
-                       "'\\', not starting with '.' (the name gives the "
-                       "variant's folder under variants/)");
-          st.variants.push_back({});
-          st.variants.back().name = name;
-          it                      = st.variants.end() - 1;
-        }
+      Variant &v = variant_named(name, a.origin, st, errors);
       try
         {
-          it->overrides.push_back(as_override(a));
+          v.overrides.push_back(as_override(a));
         }
       catch (const InputError &e)
         {
@@ -206,6 +208,13 @@ namespace rockfill::cases::study
         add_study_parameter(a, settings, errors);
       else if (a.subsections.size() == 1 && top == "all variants")
         st.common.push_back(as_override(a));
+      else if (a.subsections.size() == 1 && top.rfind("variant ", 0) == 0 &&
+               a.name == "replicates")
+        {
+          // the variant's own replicate count, not a scene parameter
+          settings.variant_replicates[top.substr(8)] = {a.value, a.origin};
+          variant_named(top.substr(8), a.origin, st, errors);
+        }
       else if (a.subsections.size() == 1 && top.rfind("variant ", 0) == 0)
         add_variant_override(a, top.substr(8), st, errors);
       else
@@ -329,6 +338,67 @@ namespace rockfill::cases::study
         st.jobs = n;
     }
 
+    /// An integer lo..hi from a study file's text (false: it is not one).
+    bool
+    integer_in(const std::string &text,
+               const long         lo,
+               const long         hi,
+               long              &value)
+    {
+      char *end = nullptr;
+      errno     = 0;
+      value     = std::strtol(text.c_str(), &end, 10);
+      return end != text.c_str() && *end == '\0' && errno == 0 && value >= lo &&
+             value <= hi;
+    }
+
+    /// replicates (study and per variant), replicate mode, seed
+    void
+    read_replicates(Study                           &st,
+                    const StudySettings             &settings,
+                    std::map<std::string, unsigned> &per_variant,
+                    ErrorList                       &errors)
+    {
+      constexpr long max_replicates = 10000;
+      long           n              = 1;
+      const auto     allowed        = "; allowed: an integer 1.." +
+                           std::to_string(max_replicates) +
+                           " (runs of every variant on independent "
+                           "specimens or perturbed trajectories)";
+      const std::string text = settings.get("replicates", "1");
+      if (!integer_in(text, 1, max_replicates, n))
+        errors.add(settings.origin_of("replicates") +
+                   ": parameter 'study/replicates' = '" + text +
+                   "' is not allowed" + allowed);
+      st.replicates = static_cast<unsigned>(std::max(1L, n));
+      for (const auto &[name, vo] : settings.variant_replicates)
+        {
+          long m = 1;
+          if (!integer_in(vo.first, 1, max_replicates, m))
+            errors.add(vo.second + ": parameter 'replicates' = '" + vo.first +
+                       "' of variant '" + name + "' is not allowed" + allowed);
+          per_variant[name] = static_cast<unsigned>(std::max(1L, m));
+        }
+      st.replicate_mode = settings.get("replicate mode", "specimens");
+      if (st.replicate_mode != "specimens" &&
+          st.replicate_mode != "trajectories")
+        errors.add(settings.origin_of("replicate mode") +
+                   ": parameter 'study/replicate mode' = '" +
+                   st.replicate_mode +
+                   "' is not allowed; allowed: specimens (independent "
+                   "specimens from seeds derived from study/seed), "
+                   "trajectories (one specimen, gravity perturbed by 1e-9 k "
+                   "relative in replicate k)");
+      const std::string seed = settings.get("seed", "1");
+      long              sd   = 1;
+      if (!integer_in(seed, 0, 2147483646L, sd))
+        errors.add(settings.origin_of("seed") + ": parameter 'study/seed' = '" +
+                   seed +
+                   "' is not allowed; allowed: an integer 0..2147483646 (the "
+                   "source of the replicates' seeds)");
+      st.seed = static_cast<unsigned long>(std::max(0L, sd));
+    }
+
     void
     read_variant_plots(Study               &st,
                        const StudySettings &settings,
@@ -363,6 +433,68 @@ namespace rockfill::cases::study
     /// file, a time step above the critical one...), so that a variant
     /// that cannot start is bad input of the study. Sets its scene name
     /// and type; InputError for every problem.
+    /// A parameter of the parsed scene ("" if the scene has none).
+    std::string
+    scene_parameter(dealii::ParameterHandler &prm,
+                    const std::string        &subsection,
+                    const std::string        &name)
+    {
+      bool entered = false;
+      try
+        {
+          prm.enter_subsection(subsection);
+          entered                 = true;
+          const std::string value = prm.get(name);
+          prm.leave_subsection();
+          return value;
+        }
+      catch (const std::exception &)
+        {
+          if (entered)
+            prm.leave_subsection();
+          return "";
+        }
+    }
+
+    /// What replicates need of a scene: mode specimens a specimen built
+    /// from the seed, mode trajectories a gravity to perturb (its value
+    /// goes to v.gravity).
+    void
+    check_replicate_mode(const Study              &st,
+                         dealii::ParameterHandler &prm,
+                         Variant                  &v)
+    {
+      if (!st.ensemble())
+        return;
+      if (st.replicate_mode == "specimens")
+        {
+          for (const auto *sub : {"specimen", "packing"})
+            if (scene_parameter(prm, sub, "source") == "file")
+              throw InputError(
+                std::string("study/replicate mode = specimens needs a "
+                            "specimen built from the seed, but ") +
+                sub +
+                "/source = file reads one specimen for every replicate; "
+                "use 'replicate mode = trajectories' (one specimen, "
+                "perturbed trajectories) or a generated specimen");
+          return;
+        }
+      const std::string g = scene_parameter(prm, "integration", "gravity");
+      v.gravity           = g.empty() ? 0.0 : std::strtod(g.c_str(), nullptr);
+      if (!(v.gravity != 0.0))
+        throw InputError(
+          "study/replicate mode = trajectories perturbs integration/gravity "
+          "by 1e-9 k (relative) in replicate k, but the scene has " +
+          (g.empty() ? std::string("no such parameter") :
+                       "integration/gravity = " + g) +
+          "; use 'replicate mode = specimens'");
+    }
+
+    /// A variant's scene read, checked and built as `rockfill run` does
+    /// before it writes anything (parse_parameters, prepare: a packing
+    /// file, a time step above the critical one...), so that a variant
+    /// that cannot start is bad input of the study. Sets its scene name
+    /// and type; InputError for every problem.
     void
     check_variant_scene(const std::vector<Assignment> &base,
                         const Study                   &st,
@@ -374,9 +506,13 @@ namespace rockfill::cases::study
       if (!st.plots)
         a.push_back(parse_override("output/plots=false"));
       LoadedScene s;
-      s.load(assigned_value(a, "scene/type", scene_types().front()),
-             std::move(a));
+      // the type first: the order of evaluation of arguments is unspecified
+      // (std::move(a) could empty a before assigned_value reads it)
+      const std::string type =
+        assigned_value(a, "scene/type", scene_types().front());
+      s.load(type, std::move(a));
       s.scene->parse_parameters(s.prm);
+      check_replicate_mode(st, s.prm, v);
       SceneInfo info;
       info.file      = st.base_scene;
       info.directory = fs::path(st.base_scene).parent_path().string();
@@ -403,6 +539,32 @@ namespace rockfill::cases::study
       v.scene_type = s.type;
     }
 
+    /// The replicates after the first of each variant: its scene name and
+    /// type (their scenes differ in the seed or gravity only); mode
+    /// trajectories: gravity g (1 + 1e-9 k) in replicate k.
+    void
+    settle_replicate_runs(Study &st)
+    {
+      for (const auto &g : st.groups)
+        {
+          const Variant &first = st.variants[g.runs.front()];
+          for (std::size_t k = 1; k < g.runs.size(); ++k)
+            {
+              Variant &v   = st.variants[g.runs[k]];
+              v.scene_name = first.scene_name;
+              v.scene_type = first.scene_type;
+              if (st.replicate_mode != "trajectories")
+                continue;
+              v.gravity = first.gravity * (1.0 + gravity_perturbation(k));
+              char text[64];
+              std::snprintf(text, sizeof text, "%.17g", v.gravity);
+              v.overrides.push_back(
+                parse_override(std::string("integration/gravity=") + text));
+              v.overrides.back().origin = "replicate " + std::to_string(k + 1);
+            }
+        }
+    }
+
     void
     check_variant_scenes(Study &st)
     {
@@ -411,15 +573,22 @@ namespace rockfill::cases::study
       for (auto &v : st.variants)
         try
           {
+            // replicates differ from their first in the seed or gravity
+            // only: one check per variant of the study file
+            if (st.ensemble() && v.replicate > 0)
+              continue;
             check_variant_scene(base, st, v);
             st.base_type = v.scene_type;
           }
         catch (const InputError &e)
           {
+            const std::string name =
+              st.ensemble() ? st.groups[v.group].name : v.name;
             for (const auto &l : e.lines())
-              errors.add("variant '" + v.name + "': " + l);
+              errors.add("variant '" + name + "': " + l);
           }
       errors.throw_if_any();
+      settle_replicate_runs(st);
     }
 
     /// metric auto: curve for the oedometer and the box, else scalars
@@ -457,6 +626,29 @@ namespace rockfill::cases::study
                    st.measure +
                    "' is not allowed for metric curve; allowed: stress L2, "
                    "stress max, strain L2, strain max");
+    }
+
+    /// The summary.json keys an ensemble reports when study/scalars is
+    /// not given: the scene's headline results.
+    void
+    settle_ensemble_scalars(Study &st, ErrorList &errors)
+    {
+      const std::string &type = st.base_type;
+      if (!st.scalars.empty())
+        return;
+      if (type == "oedometer" || type == "oedometer coupled")
+        st.scalars = {"results/axial_strain_at_peak",
+                      "results/broken_bonds_percent_at_peak",
+                      "results/K0_at_peak"};
+      else if (type == "crushing campaign")
+        st.scalars = {"results/statistics/pooled/regression/sigma0_Pa",
+                      "results/statistics/pooled/regression/m"};
+      else if (type == "crushing")
+        st.scalars = {"results/F_f_N"};
+      else
+        errors.add(st.file + ": parameter 'study/scalars' is missing: the "
+                             "summary.json keys whose replicate statistics "
+                             "the study reports (e.g. results/peak_stress_Pa)");
     }
 
     void
@@ -526,8 +718,11 @@ namespace rockfill::cases::study
     read_metric_settings(st, settings, errors);
     read_parallel_jobs(st, settings, errors);
     read_variant_plots(st, settings, errors);
+    std::map<std::string, unsigned> per_variant;
+    read_replicates(st, settings, per_variant, errors);
     settle_folders(st, path, errors);
     errors.throw_if_any();
+    expand_replicates(st, per_variant);
     return st;
   }
 
@@ -543,6 +738,8 @@ namespace rockfill::cases::study
       settle_scalars_metric(st, errors);
     else // analytic
       settle_analytic_metric(st, errors);
+    if (st.ensemble())
+      settle_ensemble_scalars(st, errors);
     errors.throw_if_any();
   }
 } // namespace rockfill::cases::study

@@ -74,14 +74,19 @@ namespace rockfill::cases::study
       return "error_" + m;
     }
 
+    /// one row per run: study.csv, or runs.csv of an ensemble (with the
+    /// variant, replicate and seed or gravity of each run)
     void
     write_study_csv(OutputFolder       &folder,
                     const Study        &st,
                     const TimeAndError &p)
     {
       const auto measures = error_measures(st);
-      folder.write("study.csv", [&](std::ostream &o) {
+      const bool ens      = st.ensemble();
+      folder.write(ens ? "runs.csv" : "study.csv", [&](std::ostream &o) {
         o.precision(10);
+        if (ens)
+          o << "study_variant,replicate,seed,gravity_m_per_s2,";
         o << "variant,status,reference,wall_clock_s,process_wall_clock_s,error";
         for (const auto &m : measures)
           o << "," << error_column(m);
@@ -89,9 +94,12 @@ namespace rockfill::cases::study
         for (std::size_t k = 0; k < st.variants.size(); ++k)
           {
             const auto &v = st.variants[k];
+            if (ens)
+              o << csv_text(st.groups[v.group].name) << "," << v.replicate + 1
+                << "," << v.seed << "," << v.gravity << ",";
             o << csv_text(v.name) << "," << variant_status(v) << ","
-              << (k == st.ref_index) << "," << v.run_total << ","
-              << v.wall_clock << "," << v.error;
+              << (ens ? v.group == st.ref_group : k == st.ref_index) << ","
+              << v.run_total << "," << v.wall_clock << "," << v.error;
             for (const auto &m : measures)
               {
                 const auto it = v.errors.find(m);
@@ -243,10 +251,18 @@ namespace rockfill::cases::study
                  "variants run " + std::to_string(st.jobs) +
                    " at a time: wall-clocks NOT comparable (untimed)");
       describe_metric(JsonNode(j)["metric_definition"], st);
-      JsonNode vs = JsonNode(j)["variants"];
+      // an ensemble: the study file's variants with their statistics, and
+      // every run of every replicate under "runs"
+      JsonNode vs = JsonNode(j)[st.ensemble() ? "runs" : "variants"];
       vs.assign(Json::array());
       for (std::size_t k = 0; k < st.variants.size(); ++k)
         vs.push(variant_json(st.variants[k], bool(p.front[k])));
+      if (st.ensemble())
+        {
+          const Json e    = ensemble_json(st);
+          j["replicates"] = e["replicates"];
+          j["variants"]   = e["variants"];
+        }
       folder.write("study.json",
                    [&](std::ostream &o) { o << j.dump(2) << "\n"; });
     }
@@ -300,6 +316,8 @@ namespace rockfill::cases::study
   {
     const TimeAndError p = time_and_error(st);
     write_study_csv(folder, st, p);
+    if (st.ensemble())
+      write_ensemble_csv(folder, st);
     write_plot_csv(folder, p);
     write_study_json(folder, st, timed, command, exe, p);
     // a plot needs a point: without one gnuplot fails on an empty table
@@ -338,7 +356,10 @@ namespace rockfill::cases::study
                     v.run_total,
                     v.error,
                     front[k] ? "*" : "",
-                    k == st.ref_index ? " (reference)" : "");
+                    (st.ensemble() ? st.variants[k].group == st.ref_group :
+                                     k == st.ref_index) ?
+                      " (reference)" :
+                      "");
         if (!v.ok)
           std::printf("      reason: %s\n", v.reason.c_str());
         else if (!v.error_failure.empty())
@@ -346,8 +367,12 @@ namespace rockfill::cases::study
                       v.error_failure.c_str());
       }
     std::fflush(stdout);
+    if (st.ensemble())
+      print_ensemble(st);
     std::cout << "rockfill study: results in " << out_dir
-              << "/: study.csv study.json error_vs_time.png variants/\n";
+              << "/: study.csv study.json "
+              << (st.ensemble() ? "runs.csv " : "")
+              << "error_vs_time.png variants/\n";
     if (st.status != "ok")
       std::cout << "rockfill study: status " << st.status
                 << (st.stop_signal ? " (" + signal_name(st.stop_signal) + ")" :

@@ -36,6 +36,28 @@ namespace rockfill::cases::study
     double error = std::nan("");          ///< the headline measure
     /// why its error against the reference is missing (empty: computed)
     std::string error_failure;
+    /// the run its error is measured against (the reference variant's
+    /// run of the same replicate)
+    std::size_t reference_run = 0;
+    // replicates (study_ensemble.cc): the variant of the study file it is
+    // a replicate of (npos without replicates), its number (0-based) and
+    // its seed (mode specimens) or gravity (mode trajectories)
+    std::size_t                   group     = npos;
+    unsigned                      replicate = 0;
+    long                          seed      = -1;
+    double                        gravity   = std::nan("");
+    std::map<std::string, double> values; ///< the study's scalars, read back
+
+    static constexpr std::size_t npos = static_cast<std::size_t>(-1);
+  };
+
+  /// A variant of the study file run on replicates: its runs in replicate
+  /// order (indices into Study::variants).
+  struct Group
+  {
+    std::string              name;
+    unsigned                 replicates = 1;
+    std::vector<std::size_t> runs;
   };
 
   struct Study
@@ -49,8 +71,20 @@ namespace rockfill::cases::study
     unsigned                 jobs  = 1;
     bool                     plots = false;
     std::vector<Assignment>  common;
-    std::vector<Variant>     variants;
+    std::vector<Variant>     variants; ///< the runs
     std::size_t              ref_index = 0;
+    // replicates: 1 = one run per variant (no ensemble statistics)
+    unsigned           replicates     = 1;
+    std::string        replicate_mode = "specimens"; ///< or "trajectories"
+    unsigned long      seed           = 1; ///< the replicate seeds' source
+    std::vector<Group> groups; ///< the study file's variants (ensemble)
+    std::size_t        ref_group = 0;
+    /// whether the variants run on replicates (groups of runs)
+    bool
+    ensemble() const
+    {
+      return !groups.empty();
+    }
     /// "ok", "failed" (a variant or its error failed) or "interrupted"
     std::string status      = "ok";
     int         stop_signal = 0; ///< the SIGINT/SIGTERM that stopped it
@@ -74,6 +108,52 @@ namespace rockfill::cases::study
   /// are bad input of the study) and settles the metric.
   void
   validate(Study &st);
+
+  // ---- study_ensemble.cc -------------------------------------------------
+
+  /// Turns each variant into its runs on st.replicates replicates (or its
+  /// own 'replicates'): seeds (mode specimens) or perturbed gravity (mode
+  /// trajectories) shared by all variants, so the comparisons are paired.
+  /// Nothing happens without replicates.
+  void
+  expand_replicates(Study                                 &st,
+                    const std::map<std::string, unsigned> &variant_replicates);
+
+  /// The seed of replicate k (0-based) derived from the study's seed: the
+  /// same for every variant; 0 <= seed < 2^31 - 1.
+  long
+  replicate_seed(unsigned long study_seed, unsigned k);
+
+  /// Relative perturbation of gravity of replicate k in mode trajectories.
+  inline double
+  gravity_perturbation(const unsigned k)
+  {
+    return 1e-9 * k;
+  }
+
+  /// The ensemble's part of study.json: the replicate settings and, per
+  /// variant, metrics.<name>.{mean, std, ci95, n} and, against the
+  /// reference, difference_vs_reference.<name>.{mean, ci95, p_value,
+  /// resolved} with the relative bias.
+  Json
+  ensemble_json(const Study &st);
+
+  /// study.csv of an ensemble: one row per variant, the same figures.
+  void
+  write_ensemble_csv(OutputFolder &folder, const Study &st);
+
+  /// The metrics of the ensemble: the scalars, the headline error (curve)
+  /// and the wall-clock; their display names.
+  std::vector<std::pair<std::string, std::string>>
+  ensemble_metrics(const Study &st);
+
+  /// The value of a metric of a run (NaN if the run has none).
+  double
+  metric_value(const Study &st, const Variant &v, const std::string &metric);
+
+  /// The ensemble's table on stdout.
+  void
+  print_ensemble(const Study &st);
 
   // ---- study_runner.cc ----------------------------------------------------
 

@@ -5,6 +5,7 @@
 #include <tests/cases/column_scene.h>
 
 #include <cases/study/study.h>
+#include <cases/study/study_steps.h>
 
 #include <boost/property_tree/json_parser.hpp>
 #include <boost/property_tree/ptree.hpp>
@@ -546,4 +547,235 @@ TEST_CASE("study: SIGTERM is forwarded to the running variants, which are "
   // each stopped run wrote its own summary: interrupted
   boost::property_tree::read_json(dir / "out/variants/sf_0.2/summary.json", j);
   CHECK(j.get<std::string>("status") == "interrupted");
+}
+
+namespace
+{
+  /// cases/crushing.prm in dir, and a study of two platen speeds on it.
+  void
+  write_crushing_study(const TempDir &dir, const std::string &study_lines)
+  {
+    dir.write("crushing.prm",
+              slurp(std::string(ROCKFILL_SOURCE_DIR) + "/cases/crushing.prm"));
+    dir.write("ens.prm",
+              "subsection study\n"
+              "  set base scene = crushing.prm\n"
+              "  set reference  = slow\n" +
+                study_lines +
+                "end\n"
+                "subsection variant slow\n"
+                "  set crushing/platen speed = 0.0125\n"
+                "end\n"
+                "subsection variant fast\n"
+                "  set crushing/platen speed = 0.05\n"
+                "end\n");
+  }
+
+  double
+  json_double(const std::string &file, const std::string &path)
+  {
+    boost::property_tree::ptree j;
+    boost::property_tree::read_json(file, j);
+    return j.get<double>(path);
+  }
+} // namespace
+
+TEST_CASE("study replicates: paired seeds, statistics from the runs' own "
+          "values, a replicate reproduced by its seed",
+          "[study][ensemble]")
+{
+  TempDir dir;
+  write_crushing_study(dir,
+                       "  set replicates    = 3\n"
+                       "  set seed          = 7\n"
+                       "  set parallel jobs = 2\n");
+  const auto r = run_rockfill("study ens.prm --output out", dir);
+  INFO(r.out << r.err);
+  REQUIRE(r.status == 0);
+  CHECK(r.out.find("paired") != std::string::npos);
+  boost::property_tree::ptree j;
+  boost::property_tree::read_json(dir / "out/study.json", j);
+  CHECK(j.get<std::string>("replicates.mode") == "specimens");
+  const auto &variants = j.get_child("variants");
+  REQUIRE(variants.size() == 2);
+
+  // the F_f of every run, read from its own summary.json
+  std::vector<std::vector<double>> ff(2);
+  std::vector<std::vector<long>>   seeds(2);
+  std::size_t                      g = 0;
+  for (const auto &[key, v] : variants)
+    {
+      REQUIRE(v.get_child("runs").size() == 3);
+      for (const auto &[k2, run] : v.get_child("runs"))
+        {
+          seeds[g].push_back(run.get<long>("seed"));
+          ff[g].push_back(json_double(
+            dir / ("out/" + run.get<std::string>("folder") + "/summary.json"),
+            "results.F_f_N"));
+        }
+      ++g;
+    }
+  // paired: replicate k of both variants has the same seed, derived from
+  // the study's; the replicates' seeds differ and so do their specimens
+  CHECK(seeds[0] == seeds[1]);
+  for (unsigned k = 0; k < 3; ++k)
+    CHECK(seeds[0][k] == rockfill::cases::study::replicate_seed(7, k));
+  CHECK(seeds[0][0] != seeds[0][1]);
+  CHECK(ff[0][0] != ff[0][1]);
+
+  // statistics by hand: mean, s with n - 1, t(0.975, 2) = 4.302652729911275
+  // (scipy.stats.t.ppf(0.975, 2))
+  auto mean = [](const std::vector<double> &v) {
+    return (v[0] + v[1] + v[2]) / 3.0;
+  };
+  auto sdev = [&](const std::vector<double> &v) {
+    const double m = mean(v);
+    return std::sqrt(((v[0] - m) * (v[0] - m) + (v[1] - m) * (v[1] - m) +
+                      (v[2] - m) * (v[2] - m)) /
+                     2.0);
+  };
+  const auto &slow = variants.front().second;
+  const auto &fast = variants.back().second;
+  CHECK(slow.get<double>("metrics.F_f_N.mean") ==
+        Approx(mean(ff[0])).epsilon(1e-12));
+  CHECK(slow.get<double>("metrics.F_f_N.std") ==
+        Approx(sdev(ff[0])).epsilon(1e-10));
+  CHECK(
+    slow.get_child("metrics.F_f_N.ci95").front().second.get_value<double>() ==
+    Approx(mean(ff[0]) - 4.302652729911275 * sdev(ff[0]) / std::sqrt(3.0))
+      .epsilon(1e-8)); // Boost.Math's t quantile: ~1e-10 relative
+  CHECK(slow.get<unsigned>("metrics.F_f_N.n") == 3);
+  CHECK_FALSE(bool(slow.get_child_optional("difference_vs_reference")));
+  std::vector<double> d = {ff[1][0] - ff[0][0],
+                           ff[1][1] - ff[0][1],
+                           ff[1][2] - ff[0][2]};
+  CHECK(fast.get<double>("difference_vs_reference.F_f_N.mean") ==
+        Approx(mean(d)).epsilon(1e-10));
+  CHECK(fast.get<double>("difference_vs_reference.F_f_N.std") ==
+        Approx(sdev(d)).epsilon(1e-10));
+  const double p = fast.get<double>("difference_vs_reference.F_f_N.p_value");
+  CHECK(p > 0.0);
+  CHECK(p <= 1.0);
+
+  // study.csv: one row per variant; runs.csv: one row per run
+  const auto csv = CsvData::read(dir / "out/study.csv");
+  REQUIRE(csv.rows.size() == 2);
+  CHECK(csv.rows[0][csv.column("f_f_n_mean")] ==
+        Approx(mean(ff[0])).epsilon(1e-9));
+  CHECK(csv.rows[1][csv.column("f_f_n_diff_mean")] ==
+        Approx(mean(d)).epsilon(1e-9));
+  CHECK(CsvData::read(dir / "out/runs.csv").rows.size() == 6);
+
+  // a replicate is reproduced by `rockfill run` with its recorded seed
+  const auto again =
+    run_rockfill("run crushing.prm --output again --quiet --set "
+                 "output/plots=false --set \"crushing/platen speed=0.05\" "
+                 "--set scene/seed=" +
+                   std::to_string(seeds[1][2]),
+                 dir);
+  REQUIRE(again.status == 0);
+  CHECK(json_double(dir / "again/summary.json", "results.F_f_N") == ff[1][2]);
+}
+
+TEST_CASE("study replicates: a variant's own count, trajectories mode's "
+          "gravity perturbation",
+          "[study][ensemble]")
+{
+  TempDir dir;
+  write_column_scene(dir);
+  std::string s = column_study_of({"0.05", "0.5"});
+  s.replace(s.find("end\n"),
+            4,
+            "  set replicates     = 3\n"
+            "  set replicate mode = trajectories\n"
+            "  set scalars        = results/top_wall_stress_Pa\n"
+            "end\n");
+  s += "subsection variant sf 0.5\n  set replicates = 2\nend\n";
+  dir.write("traj.prm", s);
+  const auto r = run_rockfill("study traj.prm --output out --quiet", dir);
+  INFO(r.out << r.err);
+  REQUIRE(r.status == 0);
+  boost::property_tree::ptree j;
+  boost::property_tree::read_json(dir / "out/study.json", j);
+  const auto &variants = j.get_child("variants");
+  REQUIRE(variants.size() == 2);
+  const auto &ref = variants.front().second;
+  REQUIRE(ref.get_child("runs").size() == 3);
+  CHECK(variants.back().second.get_child("runs").size() == 2);
+  // replicate k: gravity 9.81 (1 + 1e-9 k), the first one unperturbed
+  unsigned k = 0;
+  for (const auto &[key, run] : ref.get_child("runs"))
+    {
+      CHECK(run.get<double>("gravity_m_per_s2") ==
+            Approx(9.81 * (1.0 + 1e-9 * k)).epsilon(1e-15));
+      ++k;
+    }
+  // the difference is paired over the 2 replicates both variants have
+  CHECK(variants.back().second.get<unsigned>(
+          "difference_vs_reference.wall_clock_s.n") == 2);
+}
+
+TEST_CASE("study replicates: bad counts and modes a scene cannot do are "
+          "refused before anything runs (exit 2, nothing written)",
+          "[study][ensemble]")
+{
+  TempDir dir;
+  write_crushing_study(dir, "");
+  write_column_scene(dir);
+  auto expect = [&](const std::string &file,
+                    const std::string &text,
+                    const std::string &needle) {
+    dir.write(file, text);
+    const auto r = run_rockfill("study " + file + " --output out", dir);
+    INFO("stderr: " << r.err);
+    CHECK(r.status == 2);
+    CHECK(r.err.find(needle) != std::string::npos);
+    CHECK_FALSE(std::filesystem::exists(dir / "out"));
+  };
+  const std::string crushing = slurp(dir / "ens.prm");
+  auto              with     = [&](const std::string &lines) {
+    std::string s = crushing;
+    s.insert(s.find("end\n"), lines);
+    return s;
+  };
+  expect("a.prm",
+         with("  set replicates = 0\n"),
+         "'study/replicates' = '0' is not allowed; allowed: an integer "
+         "1..10000");
+  expect("b.prm",
+         with("  set replicates = 10001\n"),
+         "'study/replicates' = '10001' is not allowed");
+  expect("c.prm",
+         with("  set replicates = 2\n  set replicate mode = shuffled\n"),
+         "'study/replicate mode' = 'shuffled' is not allowed");
+  expect("d.prm",
+         with("  set replicates = 2\n  set replicate mode = trajectories\n"),
+         "integration/gravity = 0");
+  expect("e.prm",
+         with("  set replicates = 2\n  set seed = -3\n"),
+         "'study/seed' = '-3' is not allowed");
+  std::string col = column_study_of({"0.05", "0.5"});
+  col.insert(col.find("end\n"), "  set replicates = 2\n");
+  expect("f.prm", col, "packing/source = file reads one specimen");
+}
+
+TEST_CASE("every shipped study file is a valid study file (its variants "
+          "named, its reference one of them)",
+          "[study]")
+{
+  namespace fs       = std::filesystem;
+  const fs::path dir = fs::path(ROCKFILL_SOURCE_DIR) / "cases/studies";
+  unsigned       n   = 0;
+  for (const auto &e : fs::directory_iterator(dir))
+    if (e.path().extension() == ".prm" &&
+        slurp(e.path().string()).find("subsection study") != std::string::npos)
+      {
+        INFO(e.path().string());
+        // the study file itself; its base scenes' specimen files are made
+        // by other runs, so the variants' scenes are not built here
+        CHECK_NOTHROW(
+          rockfill::cases::study::read_study(e.path().string(), ""));
+        ++n;
+      }
+  CHECK(n >= 10); // the base scenes of cases/studies/ are not study files
 }

@@ -1,0 +1,375 @@
+// Replicates of a study: every variant run on the same N replicates
+// (independent specimens or perturbed trajectories), and per variant the
+// mean, standard deviation and 95 % interval of each metric, with the
+// paired difference from the reference variant (cases/stats/ensemble.h,
+// docs/physics.md §13).
+#include <cases/study/study_steps.h>
+
+#include <cases/stats/ensemble.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <iostream>
+
+namespace rockfill::cases::study
+{
+  long
+  replicate_seed(const unsigned long study_seed, const unsigned k)
+  {
+    // splitmix64 (Steele, Lea & Flood, OOPSLA 2014) of the study seed and
+    // the replicate: well-mixed seeds, none shared by two replicates
+    std::uint64_t z = static_cast<std::uint64_t>(study_seed) +
+                      0x9E3779B97F4A7C15ULL * (std::uint64_t(k) + 1);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+    z ^= z >> 31;
+    return static_cast<long>(z % 2147483647ULL);
+  }
+
+  namespace
+  {
+    /// "r01".."r10" for ten replicates: the width of the largest number
+    std::string
+    replicate_label(const unsigned k, const unsigned n)
+    {
+      const int width = static_cast<int>(std::to_string(n).size());
+      char      text[32];
+      std::snprintf(text, sizeof text, "r%0*u", width, k + 1);
+      return text;
+    }
+  } // namespace
+
+  void
+  expand_replicates(Study                                 &st,
+                    const std::map<std::string, unsigned> &variant_replicates)
+  {
+    bool any = st.replicates > 1;
+    for (const auto &[name, n] : variant_replicates)
+      any = any || n > 1;
+    if (!any)
+      {
+        for (auto &v : st.variants)
+          v.reference_run = st.ref_index;
+        return;
+      }
+    unsigned most = st.replicates;
+    for (const auto &[name, n] : variant_replicates)
+      most = std::max(most, n);
+    std::vector<Variant> runs;
+    for (std::size_t g = 0; g < st.variants.size(); ++g)
+      {
+        const Variant &file_variant = st.variants[g];
+        const auto     it = variant_replicates.find(file_variant.name);
+        Group          group;
+        group.name = file_variant.name;
+        group.replicates =
+          it == variant_replicates.end() ? st.replicates : it->second;
+        for (unsigned k = 0; k < group.replicates; ++k)
+          {
+            Variant    v     = file_variant;
+            const auto label = replicate_label(k, most);
+            v.name           = file_variant.name + " " + label;
+            v.folder         = file_variant.folder + "." + label;
+            v.group          = g;
+            v.replicate      = k;
+            if (st.replicate_mode == "specimens")
+              {
+                v.seed = replicate_seed(st.seed, k);
+                v.overrides.push_back(
+                  parse_override("scene/seed=" + std::to_string(v.seed)));
+                v.overrides.back().origin =
+                  "replicate " + std::to_string(k + 1) + " (study/seed)";
+              }
+            group.runs.push_back(runs.size());
+            runs.push_back(std::move(v));
+          }
+        st.groups.push_back(std::move(group));
+      }
+    st.ref_group     = st.ref_index;
+    const Group &ref = st.groups[st.ref_group];
+    for (auto &v : runs)
+      v.reference_run =
+        v.replicate < ref.runs.size() ? ref.runs[v.replicate] : Variant::npos;
+    st.ref_index = ref.runs.front();
+    st.variants  = std::move(runs);
+  }
+
+  // ---------------------------------------------------------------------
+  // the metrics of an ensemble
+  // ---------------------------------------------------------------------
+
+  std::vector<std::pair<std::string, std::string>>
+  ensemble_metrics(const Study &st)
+  {
+    std::vector<std::pair<std::string, std::string>> m;
+    for (const auto &key : st.scalars)
+      m.emplace_back(key, key.rfind("results/", 0) == 0 ? key.substr(8) : key);
+    if (st.metric == "curve" || st.metric == "analytic")
+      m.emplace_back("error", "error " + st.measure);
+    m.emplace_back("wall_clock_s", "wall_clock_s");
+    return m;
+  }
+
+  double
+  metric_value(const Study &, const Variant &v, const std::string &metric)
+  {
+    const double nan = std::nan("");
+    if (!v.ok)
+      return nan;
+    if (metric == "wall_clock_s")
+      return v.run_total;
+    if (metric == "error")
+      return v.error_failure.empty() ? v.error : nan;
+    const auto it = v.values.find(metric);
+    return it == v.values.end() ? nan : it->second;
+  }
+
+  namespace
+  {
+    /// the metric's values over the replicates of a group (NaN where a run
+    /// has none), in replicate order
+    std::vector<double>
+    values_of(const Study &st, const Group &g, const std::string &metric)
+    {
+      std::vector<double> x;
+      for (const auto k : g.runs)
+        x.push_back(metric_value(st, st.variants[k], metric));
+      return x;
+    }
+
+    Json
+    interval(const double lo, const double hi)
+    {
+      return Json::array({lo, hi});
+    }
+
+    Json
+    summary_json(const EnsembleSummary &s)
+    {
+      return {{"mean", s.mean},
+              {"std", s.std},
+              {"ci95", interval(s.ci_low, s.ci_high)},
+              {"n", s.n}};
+    }
+
+    /// the paired comparison of one metric with the reference's
+    Json
+    difference_json(const std::vector<double> &x, const std::vector<double> &r)
+    {
+      const PairedDifference d = paired_difference(x, r);
+      const RelativeBias     b = relative_bias(x, r, 0.01);
+      Json                   j = summary_json(d.difference);
+      j["p_value"]             = d.p_value;
+      j["resolved"]            = d.resolved;
+      j["relative_bias"]       = summary_json(b.bias);
+      j["relative_bias"]["below_1_percent_with_95_percent_confidence"] =
+        b.below_tolerance;
+      j["relative_bias"]["replicates_to_resolve_1_percent"] =
+        b.replicates_to_resolve;
+      return j;
+    }
+
+    Json
+    run_entry(const Study &st, const Variant &v)
+    {
+      Json r = {{"name", v.name},
+                {"folder", "variants/" + v.folder},
+                {"replicate", v.replicate + 1},
+                {"status", variant_status(v)},
+                {"wall_clock_s", v.run_total}};
+      if (st.replicate_mode == "specimens")
+        r["seed"] = v.seed;
+      else
+        r["gravity_m_per_s2"] = v.gravity;
+      return r;
+    }
+  } // namespace
+
+  Json
+  ensemble_json(const Study &st)
+  {
+    const auto  metrics = ensemble_metrics(st);
+    const auto &ref     = st.groups[st.ref_group];
+    Json        out     = Json::object();
+    out["replicates"]   = {
+        {"replicates", st.replicates},
+        {"mode", st.replicate_mode},
+        {"seed", st.seed},
+        {"pairing",
+         "paired: replicate k of every variant " +
+           std::string(st.replicate_mode == "specimens" ?
+                       "is built from the same seed (scene/seed) " :
+                       "has the same gravity perturbation ") +
+           "so each variant's differences from the reference are taken "
+             "replicate by replicate"},
+        {"perturbation",
+       st.replicate_mode == "specimens" ?
+           "scene/seed of replicate k derived from study/seed (splitmix64)" :
+           "integration/gravity times (1 + 1e-9 k) in replicate k = 0, 1, ..."},
+        {"statistics",
+         "mean; std with n - 1; ci95 = mean -/+ t(0.975, n - 1) std / sqrt(n); "
+           "differences paired, p_value of the two-sided paired t-test, resolved "
+           "= ci95 excludes 0; relative_bias = x/x_ref - 1 per replicate"}};
+    Json list = Json::array();
+    for (std::size_t g = 0; g < st.groups.size(); ++g)
+      {
+        const Group &group = st.groups[g];
+        Json         v     = {{"name", group.name},
+                              {"reference", g == st.ref_group},
+                              {"replicates", group.replicates}};
+        Json         runs  = Json::array();
+        for (const auto k : group.runs)
+          runs.push_back(run_entry(st, st.variants[k]));
+        v["runs"] = runs;
+        for (const auto &[key, name] : metrics)
+          {
+            const auto x                 = values_of(st, group, key);
+            v["metrics"][name]           = summary_json(summarize(x));
+            v["metrics"][name]["values"] = x;
+            if (g != st.ref_group && key != "error")
+              v["difference_vs_reference"][name] =
+                difference_json(x, values_of(st, ref, key));
+          }
+        list.push_back(v);
+      }
+    out["variants"] = list;
+    return out;
+  }
+
+  namespace
+  {
+    /// "axial_strain_at_peak" -> a CSV column stem
+    std::string
+    column_stem(std::string name)
+    {
+      for (auto &c : name)
+        c = std::isalnum(static_cast<unsigned char>(c)) ? std::tolower(c) : '_';
+      return name;
+    }
+
+    /// a CSV field: quoted (RFC 4180) if it holds a comma or a quote
+    std::string
+    csv_field(const std::string &s)
+    {
+      if (s.find_first_of(",\"") == std::string::npos)
+        return s;
+      std::string q = "\"";
+      for (const char c : s)
+        q += c == '"' ? std::string("\"\"") : std::string(1, c);
+      return q + "\"";
+    }
+  } // namespace
+
+  void
+  write_ensemble_csv(OutputFolder &folder, const Study &st)
+  {
+    const auto  metrics = ensemble_metrics(st);
+    const auto &ref     = st.groups[st.ref_group];
+    folder.write("study.csv", [&](std::ostream &o) {
+      o.precision(10);
+      o << "variant,reference,replicates";
+      for (const auto &[key, name] : metrics)
+        {
+          const auto c = column_stem(name);
+          o << "," << c << "_mean," << c << "_std," << c << "_ci95_low," << c
+            << "_ci95_high," << c << "_n";
+          if (key == "error")
+            continue;
+          o << "," << c << "_diff_mean," << c << "_diff_ci95_low," << c
+            << "_diff_ci95_high," << c << "_p_value," << c << "_resolved," << c
+            << "_bias_mean," << c << "_bias_ci95_low," << c
+            << "_bias_ci95_high," << c << "_bias_below_1_percent," << c
+            << "_replicates_for_1_percent";
+        }
+      o << "\n";
+      for (std::size_t g = 0; g < st.groups.size(); ++g)
+        {
+          const Group &group = st.groups[g];
+          o << csv_field(group.name) << "," << int(g == st.ref_group) << ","
+            << group.replicates;
+          for (const auto &[key, name] : metrics)
+            {
+              const auto x = values_of(st, group, key);
+              const auto s = summarize(x);
+              o << "," << s.mean << "," << s.std << "," << s.ci_low << ","
+                << s.ci_high << "," << s.n;
+              if (key == "error")
+                continue;
+              if (g == st.ref_group)
+                {
+                  o << std::string(10, ',');
+                  continue;
+                }
+              const auto r = values_of(st, ref, key);
+              const auto d = paired_difference(x, r);
+              const auto b = relative_bias(x, r, 0.01);
+              o << "," << d.difference.mean << "," << d.difference.ci_low << ","
+                << d.difference.ci_high << "," << d.p_value << ","
+                << int(d.resolved) << "," << b.bias.mean << "," << b.bias.ci_low
+                << "," << b.bias.ci_high << "," << int(b.below_tolerance) << ","
+                << b.replicates_to_resolve;
+            }
+          o << "\n";
+        }
+    });
+  }
+
+  void
+  print_ensemble(const Study &st)
+  {
+    const auto  metrics = ensemble_metrics(st);
+    const auto &ref     = st.groups[st.ref_group];
+    std::printf("rockfill study: %u replicates per variant (%s; paired: "
+                "replicate k of every variant shares its %s), 95 %% "
+                "intervals:\n",
+                st.replicates,
+                st.replicate_mode.c_str(),
+                st.replicate_mode == "specimens" ? "seed" :
+                                                   "gravity perturbation");
+    std::printf("  %-20s %-30s %3s %12s %25s %25s %9s %s\n",
+                "variant",
+                "metric",
+                "n",
+                "mean",
+                "95 % interval",
+                "difference vs reference",
+                "p",
+                "resolved");
+    for (std::size_t g = 0; g < st.groups.size(); ++g)
+      for (const auto &[key, name] : metrics)
+        {
+          const auto x = values_of(st, st.groups[g], key);
+          const auto s = summarize(x);
+          char       ci[64], diff[64] = "", p[32] = "";
+          std::snprintf(ci, sizeof ci, "[%.4g, %.4g]", s.ci_low, s.ci_high);
+          const char *res = "";
+          if (g != st.ref_group && key != "error")
+            {
+              const auto d = paired_difference(x, values_of(st, ref, key));
+              std::snprintf(diff,
+                            sizeof diff,
+                            "%.3g [%.3g, %.3g]",
+                            d.difference.mean,
+                            d.difference.ci_low,
+                            d.difference.ci_high);
+              std::snprintf(p, sizeof p, "%.3g", d.p_value);
+              res = d.resolved ? "yes" : "no";
+            }
+          std::printf("  %-20s %-30s %3u %12.5g %25s %25s %9s %s\n",
+                      g == st.ref_group ?
+                        (st.groups[g].name + " (ref)").c_str() :
+                        st.groups[g].name.c_str(),
+                      name.c_str(),
+                      s.n,
+                      s.mean,
+                      ci,
+                      diff,
+                      p,
+                      res);
+        }
+    std::fflush(stdout);
+  }
+} // namespace rockfill::cases::study
