@@ -379,6 +379,24 @@ namespace rockfill::cases::study
                        "' of variant '" + name + "' is not allowed" + allowed);
           per_variant[name] = static_cast<unsigned>(std::max(1L, m));
         }
+      // every replicate of a variant is compared with the reference's run
+      // of the same replicate: the reference needs at least as many
+      const auto     ref = per_variant.find(st.reference);
+      const unsigned n_ref =
+        ref == per_variant.end() ? st.replicates : ref->second;
+      for (const auto &v : st.variants)
+        {
+          const auto     it = per_variant.find(v.name);
+          const unsigned nv =
+            it == per_variant.end() ? st.replicates : it->second;
+          if (nv > n_ref)
+            errors.add(st.file + ": variant '" + v.name + "' has " +
+                       std::to_string(nv) + " replicates, the reference '" +
+                       st.reference + "' only " + std::to_string(n_ref) +
+                       "; allowed: at most the reference's (each replicate "
+                       "is compared with the reference's run of the same "
+                       "replicate)");
+        }
       st.replicate_mode = settings.get("replicate mode", "specimens");
       if (st.replicate_mode != "specimens" &&
           st.replicate_mode != "trajectories")

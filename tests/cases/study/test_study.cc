@@ -754,6 +754,9 @@ TEST_CASE("study replicates: bad counts and modes a scene cannot do are "
   expect("e.prm",
          with("  set replicates = 2\n  set seed = -3\n"),
          "'study/seed' = '-3' is not allowed");
+  expect("g.prm",
+         crushing + "subsection variant fast\n  set replicates = 3\nend\n",
+         "variant 'fast' has 3 replicates, the reference 'slow' only 1");
   std::string col = column_study_of({"0.05", "0.5"});
   col.insert(col.find("end\n"), "  set replicates = 2\n");
   expect("f.prm", col, "packing/source = file reads one specimen");
