@@ -249,18 +249,6 @@ namespace rockfill::cases::study
         c = std::isalnum(static_cast<unsigned char>(c)) ? std::tolower(c) : '_';
       return name;
     }
-
-    /// a CSV field: quoted (RFC 4180) if it holds a comma or a quote
-    std::string
-    csv_field(const std::string &s)
-    {
-      if (s.find_first_of(",\"") == std::string::npos)
-        return s;
-      std::string q = "\"";
-      for (const char c : s)
-        q += c == '"' ? std::string("\"\"") : std::string(1, c);
-      return q + "\"";
-    }
   } // namespace
 
   void
@@ -288,7 +276,7 @@ namespace rockfill::cases::study
       for (std::size_t g = 0; g < st.groups.size(); ++g)
         {
           const Group &group = st.groups[g];
-          o << csv_field(group.name) << "," << int(g == st.ref_group) << ","
+          o << csv_text(group.name) << "," << int(g == st.ref_group) << ","
             << group.replicates;
           for (const auto &[key, name] : metrics)
             {

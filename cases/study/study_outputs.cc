@@ -15,19 +15,19 @@
 
 namespace rockfill::cases::study
 {
+  std::string
+  csv_text(const std::string &s)
+  {
+    if (s.find_first_of(",\"") == std::string::npos)
+      return s;
+    std::string q = "\"";
+    for (const char c : s)
+      q += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return q + "\"";
+  }
+
   namespace
   {
-    /// a CSV field: quoted (RFC 4180) if it holds a comma or a quote
-    std::string
-    csv_text(const std::string &s)
-    {
-      if (s.find_first_of(",\"") == std::string::npos)
-        return s;
-      std::string q = "\"";
-      for (const char c : s)
-        q += c == '"' ? std::string("\"\"") : std::string(1, c);
-      return q + "\"";
-    }
 
     /// Wall-clock and error of every variant, and whether it is on the
     /// Pareto front of the two.

@@ -193,6 +193,10 @@ namespace rockfill::cases::study
                 const std::string &command,
                 const std::string &exe);
 
+  /// A CSV field: quoted (RFC 4180) if it holds a comma or a quote.
+  std::string
+  csv_text(const std::string &s);
+
   /// The table of results on stdout; whether every variant ran.
   bool
   print_results(const Study &st, bool timed, const std::string &out_dir);
