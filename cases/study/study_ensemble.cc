@@ -101,34 +101,39 @@ namespace rockfill::cases::study
   // the metrics of an ensemble
   // ---------------------------------------------------------------------
 
-  std::vector<std::pair<std::string, std::string>>
-  ensemble_metrics(const Study &st)
-  {
-    std::vector<std::pair<std::string, std::string>> m;
-    for (const auto &key : st.scalars)
-      m.emplace_back(key, key.rfind("results/", 0) == 0 ? key.substr(8) : key);
-    if (st.metric == "curve" || st.metric == "analytic")
-      m.emplace_back("error", "error " + st.measure);
-    m.emplace_back("wall_clock_s", "wall_clock_s");
-    return m;
-  }
-
-  double
-  metric_value(const Study &, const Variant &v, const std::string &metric)
-  {
-    const double nan = std::nan("");
-    if (!v.ok)
-      return nan;
-    if (metric == "wall_clock_s")
-      return v.run_total;
-    if (metric == "error")
-      return v.error_failure.empty() ? v.error : nan;
-    const auto it = v.values.find(metric);
-    return it == v.values.end() ? nan : it->second;
-  }
-
   namespace
   {
+    /// The metrics of an ensemble (summary.json key or "error" or
+    /// "wall_clock_s", and the name it is reported under): the scalars,
+    /// the headline error (curve, analytic) and the wall-clock.
+    std::vector<std::pair<std::string, std::string>>
+    ensemble_metrics(const Study &st)
+    {
+      std::vector<std::pair<std::string, std::string>> m;
+      for (const auto &key : st.scalars)
+        m.emplace_back(key,
+                       key.rfind("results/", 0) == 0 ? key.substr(8) : key);
+      if (st.metric == "curve" || st.metric == "analytic")
+        m.emplace_back("error", "error " + st.measure);
+      m.emplace_back("wall_clock_s", "wall_clock_s");
+      return m;
+    }
+
+    /// The value of a metric of a run (NaN if the run has none).
+    double
+    metric_value(const Variant &v, const std::string &metric)
+    {
+      const double nan = std::nan("");
+      if (!v.ok)
+        return nan;
+      if (metric == "wall_clock_s")
+        return v.run_total;
+      if (metric == "error")
+        return v.error_failure.empty() ? v.error : nan;
+      const auto it = v.values.find(metric);
+      return it == v.values.end() ? nan : it->second;
+    }
+
     /// the metric's values over the replicates of a group (NaN where a run
     /// has none), in replicate order
     std::vector<double>
@@ -136,8 +141,46 @@ namespace rockfill::cases::study
     {
       std::vector<double> x;
       for (const auto k : g.runs)
-        x.push_back(metric_value(st, st.variants[k], metric));
+        x.push_back(metric_value(st.variants[k], metric));
       return x;
+    }
+
+    /// A metric of one variant: its replicates' statistics and, for a
+    /// non-reference variant and a metric other than the error (which is
+    /// already against the reference), the paired comparison.
+    struct MetricStats
+    {
+      std::string         key, name;
+      std::vector<double> values;
+      EnsembleSummary     summary;
+      bool                compared = false;
+      PairedDifference    difference;
+      RelativeBias        bias;
+    };
+
+    /// Every metric of variant g, computed once for study.json, study.csv
+    /// and the table on stdout.
+    std::vector<MetricStats>
+    group_stats(const Study &st, const std::size_t g)
+    {
+      std::vector<MetricStats> out;
+      for (const auto &[key, name] : ensemble_metrics(st))
+        {
+          MetricStats m;
+          m.key      = key;
+          m.name     = name;
+          m.values   = values_of(st, st.groups[g], key);
+          m.summary  = summarize(m.values);
+          m.compared = g != st.ref_group && key != "error";
+          if (m.compared)
+            {
+              const auto r = values_of(st, st.groups[st.ref_group], key);
+              m.difference = paired_difference(m.values, r);
+              m.bias       = relative_bias(m.values, r, 0.01);
+            }
+          out.push_back(std::move(m));
+        }
+      return out;
     }
 
     Json
@@ -157,14 +200,14 @@ namespace rockfill::cases::study
 
     /// the paired comparison of one metric with the reference's
     Json
-    difference_json(const std::vector<double> &x, const std::vector<double> &r)
+    difference_json(const MetricStats &m)
     {
-      const PairedDifference d = paired_difference(x, r);
-      const RelativeBias     b = relative_bias(x, r, 0.01);
-      Json                   j = summary_json(d.difference);
-      j["p_value"]             = d.p_value;
-      j["resolved"]            = d.resolved;
-      j["relative_bias"]       = summary_json(b.bias);
+      const PairedDifference &d = m.difference;
+      const RelativeBias     &b = m.bias;
+      Json                    j = summary_json(d.difference);
+      j["p_value"]              = d.p_value;
+      j["resolved"]             = d.resolved;
+      j["relative_bias"]        = summary_json(b.bias);
       j["relative_bias"]["below_1_percent_with_95_percent_confidence"] =
         b.below_tolerance;
       j["relative_bias"]["replicates_to_resolve_1_percent"] =
@@ -191,28 +234,26 @@ namespace rockfill::cases::study
   Json
   ensemble_json(const Study &st)
   {
-    const auto  metrics = ensemble_metrics(st);
-    const auto &ref     = st.groups[st.ref_group];
-    Json        out     = Json::object();
-    out["replicates"]   = {
-        {"replicates", st.replicates},
-        {"mode", st.replicate_mode},
-        {"seed", st.seed},
-        {"pairing",
-         "paired: replicate k of every variant " +
-           std::string(st.replicate_mode == "specimens" ?
+    Json out          = Json::object();
+    out["replicates"] = {
+      {"replicates", st.replicates},
+      {"mode", st.replicate_mode},
+      {"seed", st.seed},
+      {"pairing",
+       "paired: replicate k of every variant " +
+         std::string(st.replicate_mode == "specimens" ?
                        "is built from the same seed (scene/seed) " :
                        "has the same gravity perturbation ") +
-           "so each variant's differences from the reference are taken "
-             "replicate by replicate"},
-        {"perturbation",
+         "so each variant's differences from the reference are taken "
+         "replicate by replicate"},
+      {"perturbation",
        st.replicate_mode == "specimens" ?
-           "scene/seed of replicate k derived from study/seed (splitmix64)" :
-           "integration/gravity times (1 + 1e-9 k) in replicate k = 0, 1, ..."},
-        {"statistics",
-         "mean; std with n - 1; ci95 = mean -/+ t(0.975, n - 1) std / sqrt(n); "
-           "differences paired, p_value of the two-sided paired t-test, resolved "
-           "= ci95 excludes 0; relative_bias = x/x_ref - 1 per replicate"}};
+         "scene/seed of replicate k derived from study/seed (splitmix64)" :
+         "integration/gravity times (1 + 1e-9 k) in replicate k = 0, 1, ..."},
+      {"statistics",
+       "mean; std with n - 1; ci95 = mean -/+ t(0.975, n - 1) std / sqrt(n); "
+       "differences paired, p_value of the two-sided paired t-test, resolved "
+       "= ci95 excludes 0; relative_bias = x/x_ref - 1 per replicate"}};
     Json list = Json::array();
     for (std::size_t g = 0; g < st.groups.size(); ++g)
       {
@@ -224,14 +265,12 @@ namespace rockfill::cases::study
         for (const auto k : group.runs)
           runs.push_back(run_entry(st, st.variants[k]));
         v["runs"] = runs;
-        for (const auto &[key, name] : metrics)
+        for (const auto &m : group_stats(st, g))
           {
-            const auto x                 = values_of(st, group, key);
-            v["metrics"][name]           = summary_json(summarize(x));
-            v["metrics"][name]["values"] = x;
-            if (g != st.ref_group && key != "error")
-              v["difference_vs_reference"][name] =
-                difference_json(x, values_of(st, ref, key));
+            v["metrics"][m.name]           = summary_json(m.summary);
+            v["metrics"][m.name]["values"] = m.values;
+            if (m.compared)
+              v["difference_vs_reference"][m.name] = difference_json(m);
           }
         list.push_back(v);
       }
@@ -254,8 +293,7 @@ namespace rockfill::cases::study
   void
   write_ensemble_csv(OutputFolder &folder, const Study &st)
   {
-    const auto  metrics = ensemble_metrics(st);
-    const auto &ref     = st.groups[st.ref_group];
+    const auto metrics = ensemble_metrics(st);
     folder.write("study.csv", [&](std::ostream &o) {
       o.precision(10);
       o << "variant,reference,replicates";
@@ -278,22 +316,20 @@ namespace rockfill::cases::study
           const Group &group = st.groups[g];
           o << csv_text(group.name) << "," << int(g == st.ref_group) << ","
             << group.replicates;
-          for (const auto &[key, name] : metrics)
+          for (const auto &m : group_stats(st, g))
             {
-              const auto x = values_of(st, group, key);
-              const auto s = summarize(x);
+              const auto &s = m.summary;
               o << "," << s.mean << "," << s.std << "," << s.ci_low << ","
                 << s.ci_high << "," << s.n;
-              if (key == "error")
+              if (m.key == "error")
                 continue;
-              if (g == st.ref_group)
+              if (!m.compared) // the reference's own row
                 {
                   o << std::string(10, ',');
                   continue;
                 }
-              const auto r = values_of(st, ref, key);
-              const auto d = paired_difference(x, r);
-              const auto b = relative_bias(x, r, 0.01);
+              const auto &d = m.difference;
+              const auto &b = m.bias;
               o << "," << d.difference.mean << "," << d.difference.ci_low << ","
                 << d.difference.ci_high << "," << d.p_value << ","
                 << int(d.resolved) << "," << b.bias.mean << "," << b.bias.ci_low
@@ -308,8 +344,6 @@ namespace rockfill::cases::study
   void
   print_ensemble(const Study &st)
   {
-    const auto  metrics = ensemble_metrics(st);
-    const auto &ref     = st.groups[st.ref_group];
     std::printf("rockfill study: %u replicates per variant (%s; paired: "
                 "replicate k of every variant shares its %s), 95 %% "
                 "intervals:\n",
@@ -327,16 +361,15 @@ namespace rockfill::cases::study
                 "p",
                 "resolved");
     for (std::size_t g = 0; g < st.groups.size(); ++g)
-      for (const auto &[key, name] : metrics)
+      for (const auto &m : group_stats(st, g))
         {
-          const auto x = values_of(st, st.groups[g], key);
-          const auto s = summarize(x);
-          char       ci[64], diff[64] = "", p[32] = "";
+          const auto &s = m.summary;
+          char        ci[64], diff[64] = "", p[32] = "";
           std::snprintf(ci, sizeof ci, "[%.4g, %.4g]", s.ci_low, s.ci_high);
           const char *res = "";
-          if (g != st.ref_group && key != "error")
+          if (m.compared)
             {
-              const auto d = paired_difference(x, values_of(st, ref, key));
+              const auto &d = m.difference;
               std::snprintf(diff,
                             sizeof diff,
                             "%.3g [%.3g, %.3g]",
@@ -350,7 +383,7 @@ namespace rockfill::cases::study
                       g == st.ref_group ?
                         (st.groups[g].name + " (ref)").c_str() :
                         st.groups[g].name.c_str(),
-                      name.c_str(),
+                      m.name.c_str(),
                       s.n,
                       s.mean,
                       ci,

@@ -321,23 +321,6 @@ namespace rockfill::cases::study
       st.name                = get("name", st.name);
     }
 
-    void
-    read_parallel_jobs(Study               &st,
-                       const StudySettings &settings,
-                       ErrorList           &errors)
-    {
-      const std::string j   = settings.get("parallel jobs", "1");
-      char             *end = nullptr;
-      const long        n   = std::strtol(j.c_str(), &end, 10);
-      if (end == j.c_str() || *end != '\0' || n < 1 || n > 256)
-        errors.add(settings.origin_of("parallel jobs") +
-                   ": parameter 'study/parallel jobs' = '" + j +
-                   "' is not allowed; allowed: an integer 1..256 (1 = one "
-                   "variant at a time, timed)");
-      else
-        st.jobs = n;
-    }
-
     /// An integer lo..hi from a study file's text (false: it is not one).
     bool
     integer_in(const std::string &text,
@@ -350,6 +333,22 @@ namespace rockfill::cases::study
       value     = std::strtol(text.c_str(), &end, 10);
       return end != text.c_str() && *end == '\0' && errno == 0 && value >= lo &&
              value <= hi;
+    }
+
+    void
+    read_parallel_jobs(Study               &st,
+                       const StudySettings &settings,
+                       ErrorList           &errors)
+    {
+      const std::string j = settings.get("parallel jobs", "1");
+      long              n = 1;
+      if (!integer_in(j, 1, 256, n))
+        errors.add(settings.origin_of("parallel jobs") +
+                   ": parameter 'study/parallel jobs' = '" + j +
+                   "' is not allowed; allowed: an integer 1..256 (1 = one "
+                   "variant at a time, timed)");
+      else
+        st.jobs = n;
     }
 
     /// replicates (study and per variant), replicate mode, seed

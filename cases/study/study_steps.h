@@ -142,15 +142,6 @@ namespace rockfill::cases::study
   void
   write_ensemble_csv(OutputFolder &folder, const Study &st);
 
-  /// The metrics of the ensemble: the scalars, the headline error (curve)
-  /// and the wall-clock; their display names.
-  std::vector<std::pair<std::string, std::string>>
-  ensemble_metrics(const Study &st);
-
-  /// The value of a metric of a run (NaN if the run has none).
-  double
-  metric_value(const Study &st, const Variant &v, const std::string &metric);
-
   /// The ensemble's table on stdout.
   void
   print_ensemble(const Study &st);

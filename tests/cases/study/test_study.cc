@@ -86,6 +86,15 @@ namespace
   }
 
   const std::string column_study = column_study_of({"0.05", "0.2", "0.5", "1"});
+
+  /// The study file with `lines` added to its subsection study (which
+  /// comes first and ends at the first "end").
+  std::string
+  with_study_lines(std::string study, const std::string &lines)
+  {
+    study.insert(study.find("end\n"), lines);
+    return study;
+  }
 } // namespace
 
 TEST_CASE("study metrics: stress at matched strains and strain at the stage "
@@ -398,11 +407,9 @@ TEST_CASE("study: a metric that cannot be computed fails the study (exit 1) "
 {
   TempDir dir;
   write_column_scene(dir);
-  std::string s = column_study_of({"0.05", "1"});
-  s.replace(s.find("end\n"),
-            4,
-            "  set metric  = scalars\n  set scalars = results/no_such_key\n"
-            "end\n");
+  const std::string s = with_study_lines(
+    column_study_of({"0.05", "1"}),
+    "  set metric  = scalars\n  set scalars = results/no_such_key\n");
   dir.write("study.prm", s);
   const auto r = run_rockfill("study study.prm --output out --quiet", dir);
   INFO(r.out << r.err);
@@ -508,8 +515,8 @@ TEST_CASE("study: SIGTERM is forwarded to the running variants, which are "
                22,
                "set max duration = 1000");
   write_column_scene(dir, slow);
-  std::string s = column_study_of({"0.05", "0.2", "1"});
-  s.replace(s.find("end\n"), 4, "  set parallel jobs = 2\nend\n");
+  const std::string s = with_study_lines(column_study_of({"0.05", "0.2", "1"}),
+                                         "  set parallel jobs = 2\n");
   dir.write("study.prm", s);
   const pid_t study =
     start_rockfill(dir, {"study", "study.prm", "--output", "out", "--quiet"});
@@ -683,13 +690,11 @@ TEST_CASE("study replicates: a variant's own count, trajectories mode's "
 {
   TempDir dir;
   write_column_scene(dir);
-  std::string s = column_study_of({"0.05", "0.5"});
-  s.replace(s.find("end\n"),
-            4,
-            "  set replicates     = 3\n"
-            "  set replicate mode = trajectories\n"
-            "  set scalars        = results/top_wall_stress_Pa\n"
-            "end\n");
+  std::string s =
+    with_study_lines(column_study_of({"0.05", "0.5"}),
+                     "  set replicates     = 3\n"
+                     "  set replicate mode = trajectories\n"
+                     "  set scalars        = results/top_wall_stress_Pa\n");
   s += "subsection variant sf 0.5\n  set replicates = 2\nend\n";
   dir.write("traj.prm", s);
   const auto r = run_rockfill("study traj.prm --output out --quiet", dir);
@@ -734,9 +739,7 @@ TEST_CASE("study replicates: bad counts and modes a scene cannot do are "
   };
   const std::string crushing = slurp(dir / "ens.prm");
   auto              with     = [&](const std::string &lines) {
-    std::string s = crushing;
-    s.insert(s.find("end\n"), lines);
-    return s;
+    return with_study_lines(crushing, lines);
   };
   expect("a.prm",
          with("  set replicates = 0\n"),
@@ -757,9 +760,10 @@ TEST_CASE("study replicates: bad counts and modes a scene cannot do are "
   expect("g.prm",
          crushing + "subsection variant fast\n  set replicates = 3\nend\n",
          "variant 'fast' has 3 replicates, the reference 'slow' only 1");
-  std::string col = column_study_of({"0.05", "0.5"});
-  col.insert(col.find("end\n"), "  set replicates = 2\n");
-  expect("f.prm", col, "packing/source = file reads one specimen");
+  expect("f.prm",
+         with_study_lines(column_study_of({"0.05", "0.5"}),
+                          "  set replicates = 2\n"),
+         "packing/source = file reads one specimen");
 }
 
 TEST_CASE("every shipped study file is a valid study file (its variants "
