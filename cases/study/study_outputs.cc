@@ -28,7 +28,6 @@ namespace rockfill::cases::study
 
   namespace
   {
-
     /// Wall-clock and error of every variant, and whether it is on the
     /// Pareto front of the two.
     struct TimeAndError
@@ -98,8 +97,8 @@ namespace rockfill::cases::study
               o << csv_text(st.groups[v.group].name) << "," << v.replicate + 1
                 << "," << v.seed << "," << v.gravity << ",";
             o << csv_text(v.name) << "," << variant_status(v) << ","
-              << (ens ? v.group == st.ref_group : k == st.ref_index) << ","
-              << v.run_total << "," << v.wall_clock << "," << v.error;
+              << (v.reference_run == k) << "," << v.run_total << ","
+              << v.wall_clock << "," << v.error;
             for (const auto &m : measures)
               {
                 const auto it = v.errors.find(m);
@@ -356,10 +355,7 @@ namespace rockfill::cases::study
                     v.run_total,
                     v.error,
                     front[k] ? "*" : "",
-                    (st.ensemble() ? st.variants[k].group == st.ref_group :
-                                     k == st.ref_index) ?
-                      " (reference)" :
-                      "");
+                    v.reference_run == k ? " (reference)" : "");
         if (!v.ok)
           std::printf("      reason: %s\n", v.reason.c_str());
         else if (!v.error_failure.empty())

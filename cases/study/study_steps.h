@@ -37,7 +37,7 @@ namespace rockfill::cases::study
     /// why its error against the reference is missing (empty: computed)
     std::string error_failure;
     /// the run its error is measured against (the reference variant's
-    /// run of the same replicate)
+    /// run of the same replicate; itself for a run of the reference)
     std::size_t reference_run = 0;
     // replicates (study_ensemble.cc): the variant of the study file it is
     // a replicate of (npos without replicates), its number (0-based) and
