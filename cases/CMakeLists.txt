@@ -74,10 +74,12 @@ add_library(rockfill_cases STATIC
   scenes/registry.cc
   study/study.cc
   study/study_ensemble.cc
+  study/study_ensemble_plots.cc
   study/study_errors.cc
   study/study_file.cc
   study/study_metrics.cc
   study/study_outputs.cc
+  study/study_ranks.cc
   study/study_runner.cc
 )
 find_package(CLI11 REQUIRED)

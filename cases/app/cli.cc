@@ -161,6 +161,14 @@ namespace rockfill::cases
         ->type_name("DIR");
       study->add_option("--jobs", c.jobs, "Variants run at once (1 to 256)")
         ->type_name("N");
+      study
+        ->add_option("--threads",
+                     c.threads,
+                     "Threads of each run, 1 to 1024 (default: 1 when runs "
+                     "share the machine, --jobs or MPI ranks > 1, else the "
+                     "run's default); the same N gives the same runs "
+                     "whatever the split over jobs and ranks")
+        ->type_name("N");
       study->add_option("--base", c.study.base, "Replaces the base scene")
         ->type_name("SCENE.prm");
       study->add_option("--set", c.study.sets, "Applies to every variant")
@@ -326,8 +334,12 @@ namespace rockfill::cases
         c.run.checkpoint_every_s = c.resume.checkpoint_every_s =
           seconds_option(c.checkpoint_every, errors);
       if (!c.threads.empty())
-        dem::set_n_threads(
-          count_option("--threads", c.threads, 1, 1024, errors));
+        {
+          const unsigned n =
+            count_option("--threads", c.threads, 1, 1024, errors);
+          dem::set_n_threads(n);
+          c.study.threads = n;
+        }
       if (!c.jobs.empty())
         c.study.jobs = count_option("--jobs", c.jobs, 1, 256, errors);
       if (name == "weibull")

@@ -29,9 +29,9 @@ namespace rockfill::cases
   int
   resume_command(const ResumeOptions &o, const RunHooks &hooks)
   {
-    using Clock           = std::chrono::steady_clock;
-    const auto        t0  = Clock::now();
-    const std::string dir = o.folder;
+    using Clock             = std::chrono::steady_clock;
+    const auto        start = RunStart::now();
+    const std::string dir   = o.folder;
     std::error_code   ec;
     if (!std::filesystem::is_directory(dir, ec))
       throw InputError(
@@ -52,7 +52,7 @@ namespace rockfill::cases
     s.scene->parse_parameters(s.prm);
     s.scene->prepare(info);
     const double prepare_s =
-      std::chrono::duration<double>(Clock::now() - t0).count();
+      std::chrono::duration<double>(Clock::now() - start.wall).count();
 
     OutputFolder folder(dir);
     folder.before_rename = hooks.before_rename;
@@ -71,6 +71,6 @@ namespace rockfill::cases
     ckpt.supported = true;
     ckpt.hooks     = hooks;
     ckpt.set_resume(std::move(cursor), std::move(state));
-    return execute_run(s, info, folder, summary, &ckpt, t0, prepare_s);
+    return execute_run(s, info, folder, summary, &ckpt, start, prepare_s);
   }
 } // namespace rockfill::cases

@@ -131,8 +131,8 @@ namespace rockfill::cases
   int
   run_command(const RunOptions &o, const RunHooks &hooks)
   {
-    using Clock    = std::chrono::steady_clock;
-    const auto  t0 = Clock::now();
+    using Clock       = std::chrono::steady_clock;
+    const auto  start = RunStart::now();
     LoadedScene s;
     s.load(o.scene, o.sets);
     check_checkpoint_option(o, s);
@@ -145,7 +145,7 @@ namespace rockfill::cases
     errors.throw_if_any();
     s.scene->prepare(info);
     const double prepare_s =
-      std::chrono::duration<double>(Clock::now() - t0).count();
+      std::chrono::duration<double>(Clock::now() - start.wall).count();
     // another scene's results are not overwritten without --force
     if (!info.mpi_worker)
       OutputFolder::check_reusable(out_dir, info.name, s.type, o.force);
@@ -164,6 +164,6 @@ namespace rockfill::cases
     folder->clear_earlier_results();
     Json summary = initial_summary(o, info, s);
     auto ckpt    = make_checkpoints(o, info, s, *folder, summary, hooks);
-    return execute_run(s, info, *folder, summary, ckpt.get(), t0, prepare_s);
+    return execute_run(s, info, *folder, summary, ckpt.get(), start, prepare_s);
   }
 } // namespace rockfill::cases

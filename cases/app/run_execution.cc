@@ -13,11 +13,35 @@
 #include <petscsys.h>
 #endif
 
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 
 namespace rockfill::cases
 {
+  namespace
+  {
+    /// CPU time of this process so far (user + system, all its threads):
+    /// beside the wall-clock, the cost of a run that shared the cores
+    double
+    process_cpu_seconds()
+    {
+      struct rusage ru;
+      if (getrusage(RUSAGE_SELF, &ru) != 0)
+        return std::nan("");
+      auto seconds = [](const timeval &t) {
+        return static_cast<double>(t.tv_sec) + 1e-6 * t.tv_usec;
+      };
+      return seconds(ru.ru_utime) + seconds(ru.ru_stime);
+    }
+  } // namespace
+
+  RunStart
+  RunStart::now()
+  {
+    return {std::chrono::steady_clock::now(), process_cpu_seconds()};
+  }
+
   namespace
   {
     void
@@ -147,13 +171,13 @@ namespace rockfill::cases
   } // namespace
 
   int
-  execute_run(LoadedScene                                &s,
-              const SceneInfo                            &info,
-              OutputFolder                               &folder,
-              Json                                       &summary,
-              Checkpointing                              *ckpt,
-              const std::chrono::steady_clock::time_point t0,
-              const double                                prepare_s)
+  execute_run(LoadedScene     &s,
+              const SceneInfo &info,
+              OutputFolder    &folder,
+              Json            &summary,
+              Checkpointing   *ckpt,
+              const RunStart  &start,
+              const double     prepare_s)
   {
     using Clock = std::chrono::steady_clock;
     JsonNode          root(summary);
@@ -217,7 +241,9 @@ namespace rockfill::cases
       }
     JsonNode t = root["timings_s"];
     t.set("prepare", prepare_s);
-    t.set("total", std::chrono::duration<double>(Clock::now() - t0).count());
+    t.set("total",
+          std::chrono::duration<double>(Clock::now() - start.wall).count());
+    t.set("cpu", process_cpu_seconds() - start.cpu_s);
     record_resources(root["resources"]);
     finish_summary(folder, summary, status, reason);
     // no temporaries stay behind a failed write (a checkpoint's included)

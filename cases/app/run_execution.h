@@ -20,12 +20,22 @@ namespace rockfill::cases
    * status: 0 ok, 1 failed (summary.json says why), 128 + the signal when
    * SIGINT or SIGTERM stopped it.
    */
+  /// When a run started: the wall-clock, and the CPU time (user + system,
+  /// all threads) the process had used by then.
+  struct RunStart
+  {
+    std::chrono::steady_clock::time_point wall;
+    double                                cpu_s = 0.0;
+    static RunStart
+    now();
+  };
+
   int
-  execute_run(LoadedScene                          &s,
-              const SceneInfo                      &info,
-              OutputFolder                         &folder,
-              Json                                 &summary,
-              Checkpointing                        *checkpoints,
-              std::chrono::steady_clock::time_point t0,
-              double                                prepare_s);
+  execute_run(LoadedScene     &s,
+              const SceneInfo &info,
+              OutputFolder    &folder,
+              Json            &summary,
+              Checkpointing   *checkpoints,
+              const RunStart  &start,
+              double           prepare_s);
 } // namespace rockfill::cases

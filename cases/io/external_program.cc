@@ -9,6 +9,7 @@
 #include <fcntl.h>
 #include <spawn.h>
 #include <stdexcept>
+#include <string_view>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -41,6 +42,28 @@ namespace rockfill::cases
       }
     return {};
   }
+
+  namespace
+  {
+    /// environ, less an MPI launcher's variables if the options say so
+    std::vector<char *>
+    child_environment(const SpawnOptions &options)
+    {
+      std::vector<char *> env;
+      for (char **e = environ; *e != nullptr; ++e)
+        {
+          const std::string_view var(*e);
+          bool                   mpi = false;
+          for (const char *prefix :
+               {"OMPI_", "OPAL_", "PMIX_", "PMI_", "HYDRA_"})
+            mpi = mpi || var.rfind(prefix, 0) == 0;
+          if (!(mpi && options.without_mpi_environment))
+            env.push_back(*e);
+        }
+      env.push_back(nullptr);
+      return env;
+    }
+  } // namespace
 
   int
   spawn_program(const std::vector<std::string> &argv,
@@ -78,8 +101,10 @@ namespace rockfill::cases
         posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);
         posix_spawnattr_setpgroup(&attr, 0);
       }
-    pid_t     pid = -1;
-    const int rc = posix_spawn(&pid, args[0], &fa, &attr, args.data(), environ);
+    std::vector<char *> env = child_environment(options);
+    pid_t               pid = -1;
+    const int           rc =
+      posix_spawn(&pid, args[0], &fa, &attr, args.data(), env.data());
     posix_spawnattr_destroy(&attr);
     posix_spawn_file_actions_destroy(&fa);
     if (rc != 0)

@@ -26,6 +26,10 @@ namespace rockfill::cases
     /// A process group of its own: a Ctrl-C at the terminal does not reach
     /// the child.
     bool own_process_group = false;
+    /// The child's environment without an MPI launcher's variables
+    /// (OMPI_*, OPAL_*, PMIX_*, PMI_*, HYDRA_*): a process a study rank
+    /// starts is a program of its own, not a rank of the study's job.
+    bool without_mpi_environment = false;
   };
 
   /**

@@ -20,9 +20,10 @@ namespace rockfill::cases
   namespace
   {
     /// The study file read, --set added and every variant's scene checked;
-    /// --jobs replaces the study file's parallel jobs.
+    /// --jobs replaces the study file's parallel jobs; the threads of each
+    /// run settled.
     Study
-    prepared_study(const StudyOptions &o)
+    prepared_study(const StudyOptions &o, const study::Ranks &ranks)
     {
       std::vector<Assignment> sets;
       for (const auto &text : o.sets)
@@ -33,6 +34,12 @@ namespace rockfill::cases
       study::validate(st);
       if (o.jobs > 0)
         st.jobs = o.jobs;
+      // runs that share the machine get one thread each (several
+      // multithreaded runs on the same cores wait at every barrier)
+      st.ranks   = ranks.size;
+      st.threads = o.threads > 0                 ? o.threads :
+                   st.jobs > 1 || ranks.size > 1 ? 1 :
+                                                   0;
       return st;
     }
 
@@ -89,7 +96,7 @@ namespace rockfill::cases
     }
 
     void
-    announce(const Study &st, const bool timed)
+    announce(const Study &st, const bool timed, const study::Ranks &ranks)
     {
       std::cout << "rockfill study: "
                 << (st.ensemble() ?
@@ -104,8 +111,13 @@ namespace rockfill::cases
                 << (timed ?
                       "variants run one at a time, so that their wall-clocks "
                       "are comparable" :
-                      "variants run " + std::to_string(st.jobs) +
-                        " at a time: wall-clocks are NOT comparable (untimed)")
+                      "variants run " + std::to_string(st.jobs) + " at a time" +
+                        (ranks.size > 1 ?
+                           " on each of " + std::to_string(ranks.size) +
+                             " MPI ranks" :
+                           std::string()) +
+                        ": wall-clocks are NOT comparable (untimed; "
+                        "cpu_time_s is)")
                 << "\n"
                 << std::flush;
     }
@@ -156,34 +168,107 @@ namespace rockfill::cases
     }
   } // namespace
 
+  namespace
+  {
+    /// Rank 0 opens the output folder; false on the other ranks if it
+    /// could not (rank 0 throws why).
+    bool
+    open_on_root(const std::string             &out,
+                 const study::Ranks            &ranks,
+                 std::unique_ptr<OutputFolder> &folder)
+    {
+      if (ranks.root())
+        try
+          {
+            folder = open_output_folder(out);
+          }
+        catch (...)
+          {
+            study::broadcast_from_root(ranks, 0);
+            throw;
+          }
+      return study::broadcast_from_root(ranks, 1) == 1;
+    }
+
+    /// This rank's runs; a runtime failure stops every rank (on one rank
+    /// study.json says why).
+    void
+    run_share(Study              &st,
+              const study::Ranks &ranks,
+              const StudyOptions &o,
+              OutputFolder       *folder,
+              const std::string  &out_dir,
+              const bool          timed)
+    {
+      try
+        {
+          study::run_variants(
+            st, ranks, o.executable, out_dir, o.quiet, o.reuse);
+        }
+      catch (const std::exception &e)
+        {
+          study::abort_all_ranks(ranks, e.what());
+          write_failed_study(st, *folder, timed, o, e.what());
+          throw std::runtime_error(std::string("study stopped: ") + e.what());
+        }
+    }
+
+    /// On rank 0, once every run ended: the errors, the status, the files
+    /// and the table; the exit status.
+    int
+    finish_on_root(Study              &st,
+                   OutputFolder       &folder,
+                   const bool          timed,
+                   const StudyOptions &o)
+    {
+      try
+        {
+          study::compute_errors(st, folder.path());
+          settle_status(st);
+          study::write_outputs(st, folder, timed, o.command_line, o.executable);
+        }
+      catch (const std::exception &e)
+        {
+          // a runtime failure (a folder that cannot be made, a disk full):
+          // study.json says so if it can still be written; exit status 1
+          write_failed_study(st, folder, timed, o, e.what());
+          throw std::runtime_error(std::string("study stopped: ") + e.what());
+        }
+      study::print_results(st, timed, folder.path());
+      return exit_status(st);
+    }
+  } // namespace
+
   int
   run_study(const StudyOptions &o)
   {
-    Study      st    = prepared_study(o);
-    const bool timed = st.jobs == 1;
-    const auto out   = output_directory(o, st);
+    const study::StudyRanks mpi; // MPI under an MPI launcher
+    const study::Ranks     &ranks = mpi.ranks();
+    Study                   st    = prepared_study(o, ranks);
+    const bool              timed = st.jobs == 1 && ranks.size == 1;
+    const auto              out   = output_directory(o, st);
     check_variant_folders(st, out);
 
     // --- from here on, things are written --------------------------------
-    const auto        folder  = open_output_folder(out);
-    const std::string out_dir = folder->path();
-    if (!o.quiet)
-      announce(st, timed);
-    try
-      {
-        study::run_variants(st, o.executable, out_dir, o.quiet, o.reuse);
-        study::compute_errors(st, out_dir);
-        settle_status(st);
-        study::write_outputs(st, *folder, timed, o.command_line, o.executable);
-      }
-    catch (const std::exception &e)
-      {
-        // a runtime failure (a folder that cannot be made, a disk full):
-        // study.json says so if it can still be written; exit status 1
-        write_failed_study(st, *folder, timed, o, e.what());
-        throw std::runtime_error(std::string("study stopped: ") + e.what());
-      }
-    study::print_results(st, timed, out_dir);
-    return exit_status(st);
+    std::unique_ptr<OutputFolder> folder;
+    if (!open_on_root(out, ranks, folder))
+      return 2; // rank 0 reports why
+    if (!o.quiet && ranks.root())
+      announce(st, timed, ranks);
+    run_share(
+      st, ranks, o, folder.get(), ranks.root() ? folder->path() : out, timed);
+    study::share_run_outcomes(st, ranks);
+    int status = 1;
+    if (ranks.root())
+      try
+        {
+          status = finish_on_root(st, *folder, timed, o);
+        }
+      catch (...)
+        {
+          study::broadcast_from_root(ranks, status);
+          throw;
+        }
+    return study::broadcast_from_root(ranks, status);
   }
 } // namespace rockfill::cases

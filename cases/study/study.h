@@ -93,11 +93,14 @@ namespace rockfill::cases
   struct StudyOptions
   {
     std::string              file, output, base;
-    std::vector<std::string> sets;      ///< --set P=V for every variant
-    unsigned                 jobs  = 0; ///< 0: the study file's
-    bool                     quiet = false, reuse = false;
-    std::string              command_line;
-    std::string              executable; ///< the rockfill that runs variants
+    std::vector<std::string> sets;     ///< --set P=V for every variant
+    unsigned                 jobs = 0; ///< 0: the study file's
+    /// threads of each run; 0: one if runs share the machine, else the
+    /// run's default
+    unsigned    threads = 0;
+    bool        quiet = false, reuse = false;
+    std::string command_line;
+    std::string executable; ///< the rockfill that runs variants
   };
 
   /**

@@ -116,6 +116,7 @@ namespace rockfill::cases::study
       if (st.metric == "curve" || st.metric == "analytic")
         m.emplace_back("error", "error " + st.measure);
       m.emplace_back("wall_clock_s", "wall_clock_s");
+      m.emplace_back("cpu_time_s", "cpu_time_s");
       return m;
     }
 
@@ -128,6 +129,8 @@ namespace rockfill::cases::study
         return nan;
       if (metric == "wall_clock_s")
         return v.run_total;
+      if (metric == "cpu_time_s")
+        return v.run_cpu;
       if (metric == "error")
         return v.error_failure.empty() ? v.error : nan;
       const auto it = v.values.find(metric);
@@ -183,6 +186,18 @@ namespace rockfill::cases::study
       return out;
     }
 
+  } // namespace
+
+  EnsembleSummary
+  metric_summary(const Study       &st,
+                 const std::size_t  g,
+                 const std::string &metric)
+  {
+    return summarize(values_of(st, st.groups[g], metric));
+  }
+
+  namespace
+  {
     Json
     interval(const double lo, const double hi)
     {
@@ -222,7 +237,8 @@ namespace rockfill::cases::study
                 {"folder", "variants/" + v.folder},
                 {"replicate", v.replicate + 1},
                 {"status", variant_status(v)},
-                {"wall_clock_s", v.run_total}};
+                {"wall_clock_s", v.run_total},
+                {"cpu_time_s", v.run_cpu}};
       if (st.replicate_mode == "specimens")
         r["seed"] = v.seed;
       else

@@ -62,6 +62,24 @@ namespace rockfill::cases::study
       return std::nan("");
     }
 
+    /// The numbers of each stage end of summary.json's `stages`, if any.
+    void
+    read_stage_ends(Variant &v, const Json &summary)
+    {
+      v.stage_ends.clear();
+      if (!summary.contains("stages") || !summary["stages"].is_array())
+        return;
+      for (const auto &stage : summary["stages"])
+        {
+          std::map<std::string, double> numbers;
+          if (stage.is_object())
+            for (const auto &[key, x] : stage.items())
+              if (x.is_number())
+                numbers[key] = x.get<double>();
+          v.stage_ends.push_back(std::move(numbers));
+        }
+    }
+
     /// The summary.json of a variant (null if unreadable); sets its status,
     /// the reason of a failure and its run time.
     Json
@@ -79,6 +97,8 @@ namespace rockfill::cases::study
               summary["reason"].get<std::string>() :
               std::string();
           v.run_total = json_number(summary, "timings_s/total");
+          v.run_cpu   = json_number(summary, "timings_s/cpu");
+          read_stage_ends(v, summary);
           if (!v.ok && v.reason.empty())
             v.reason = "status '" + status + "'";
         }

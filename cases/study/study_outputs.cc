@@ -86,7 +86,8 @@ namespace rockfill::cases::study
         o.precision(10);
         if (ens)
           o << "study_variant,replicate,seed,gravity_m_per_s2,";
-        o << "variant,status,reference,wall_clock_s,process_wall_clock_s,error";
+        o << "variant,status,reference,wall_clock_s,process_wall_clock_s,"
+             "cpu_time_s,error";
         for (const auto &m : measures)
           o << "," << error_column(m);
         o << ",pareto\n";
@@ -98,7 +99,7 @@ namespace rockfill::cases::study
                 << "," << v.seed << "," << v.gravity << ",";
             o << csv_text(v.name) << "," << variant_status(v) << ","
               << (v.reference_run == k) << "," << v.run_total << ","
-              << v.wall_clock << "," << v.error;
+              << v.wall_clock << "," << v.run_cpu << "," << v.error;
             for (const auto &m : measures)
               {
                 const auto it = v.errors.find(m);
@@ -208,6 +209,7 @@ namespace rockfill::cases::study
       vj["exit_status"]          = (v.exit_status);
       vj["wall_clock_s"]         = (v.run_total);
       vj["process_wall_clock_s"] = (v.wall_clock);
+      vj["cpu_time_s"]           = (v.run_cpu);
       vj["reused"]               = (v.reused);
       vj["error"]                = (v.error);
       vj["errors"]               = Json::object();
@@ -244,11 +246,21 @@ namespace rockfill::cases::study
       j["wall_clock_definition"] =
         ("wall_clock_s: the variant's own summary.json timings_s/total (scene "
          "parsing to the last file written); process_wall_clock_s adds the "
-         "start-up of the rockfill process");
+         "start-up of the rockfill process; cpu_time_s: its timings_s/cpu "
+         "(user + system time of all its threads), the cost that stays "
+         "comparable when runs share the cores");
       j["timing"] =
         (timed ? "variants run one at a time: wall-clocks comparable" :
-                 "variants run " + std::to_string(st.jobs) +
-                   " at a time: wall-clocks NOT comparable (untimed)");
+                 "variants run " + std::to_string(st.jobs) + " at a time on " +
+                   std::to_string(st.ranks) +
+                   " MPI rank(s): wall-clocks NOT comparable (untimed; "
+                   "cpu_time_s is)");
+      j["jobs"]      = st.jobs;
+      j["mpi_ranks"] = st.ranks;
+      if (st.threads > 0)
+        j["threads_per_run"] = st.threads;
+      else
+        j["threads_per_run"] = "default";
       describe_metric(JsonNode(j)["metric_definition"], st);
       // an ensemble: the study file's variants with their statistics, and
       // every run of every replicate under "runs"
@@ -324,7 +336,14 @@ namespace rockfill::cases::study
     for (std::size_t k = 0; k < p.time.size(); ++k)
       any = any || (std::isfinite(p.time[k]) && std::isfinite(p.error[k]) &&
                     p.error[k] > 0);
-    if (any)
+    if (st.ensemble())
+      {
+        write_ensemble_curves(folder, st);
+        if (!write_ensemble_error_plot(folder, st, timed))
+          std::cout << "rockfill study: no variant has a mean error above 0: "
+                       "no error_vs_time.png\n";
+      }
+    else if (any)
       write_plot(folder, st, p, timed);
     else
       std::cout << "rockfill study: no variant has a finite error above 0: "

@@ -1,5 +1,6 @@
 // Running a study's variants: each one a `rockfill run` process of its
-// own, st.jobs at once, its output in a log file beside its folder.
+// own, st.jobs at once, its output in a log file beside its folder; under
+// MPI, each rank its share of them (study_ranks.cc).
 #include <cases/study/study_steps.h>
 
 #include <cases/io/external_program.h>
@@ -40,8 +41,9 @@ namespace rockfill::cases::study
     spawn(const std::vector<std::string> &args, const std::string &log)
     {
       SpawnOptions options;
-      options.output_file       = log;
-      options.own_process_group = true;
+      options.output_file             = log;
+      options.own_process_group       = true;
+      options.without_mpi_environment = true;
       return spawn_program(args, options);
     }
 
@@ -81,12 +83,12 @@ namespace rockfill::cases::study
     {
       std::vector<std::string> args = {
         exe, "run", st.base_scene, "--output", dir, "--quiet"};
-      // variants at once share the cores: one thread each (several
-      // multithreaded runs on the same cores wait at every barrier)
-      if (st.jobs > 1)
+      // the study's thread count (fixed by run_study: the same for every
+      // split over jobs and ranks, so that every split gives the same runs)
+      if (st.threads > 0)
         {
           args.push_back("--threads");
-          args.push_back("1");
+          args.push_back(std::to_string(st.threads));
         }
       auto add = [&](const Assignment &a) {
         args.push_back("--set");
@@ -118,6 +120,7 @@ namespace rockfill::cases::study
     {
     public:
       VariantRunner(Study             &st,
+                    const Ranks       &ranks,
                     const std::string &exe,
                     const std::string &out_dir,
                     const bool         quiet,
@@ -127,8 +130,14 @@ namespace rockfill::cases::study
           , out_dir_(out_dir)
           , quiet_(quiet)
           , reuse_(reuse)
-          , n_(st.variants.size())
+          , prefix_(ranks.size > 1 ? "rockfill study (rank " +
+                                       std::to_string(ranks.rank) + "): " :
+                                     "rockfill study: ")
       {
+        for (std::size_t k = 0; k < st.variants.size(); ++k)
+          if (ranks.mine(k))
+            mine_.push_back(k);
+        n_ = mine_.size();
       }
 
       /// Runs them all, or until a stop signal (forwarded to the running
@@ -215,7 +224,8 @@ namespace rockfill::cases::study
       void
       start_next()
       {
-        Variant          &v = st_.variants[next_];
+        const std::size_t run = mine_[next_];
+        Variant          &v   = st_.variants[run];
         const std::string dir =
           (fs::path(out_dir_) / "variants" / v.folder).string();
         // the variant's folder is rockfill run's own (it refuses a
@@ -236,7 +246,7 @@ namespace rockfill::cases::study
           cmd << command;
         }
         running_.push_back({spawn(args, (logs / (v.folder + ".log")).string()),
-                            next_,
+                            run,
                             Clock::now()});
         v.started = true;
         ++next_;
@@ -252,9 +262,8 @@ namespace rockfill::cases::study
         v.started     = true;
         ++done_;
         if (!quiet_)
-          std::cout << "rockfill study: [" << done_ << "/" << n_
-                    << "] variant '" << v.name
-                    << "': reused (finished by the same command)\n"
+          std::cout << prefix_ << "[" << done_ << "/" << n_ << "] variant '"
+                    << v.name << "': reused (finished by the same command)\n"
                     << std::flush;
       }
 
@@ -270,28 +279,31 @@ namespace rockfill::cases::study
                                            -1;
         ++done_;
         if (!quiet_)
-          std::cout << "rockfill study: [" << done_ << "/" << n_
-                    << "] variant '" << v.name << "': exit " << v.exit_status
-                    << ", " << v.wall_clock << " s\n"
+          std::cout << prefix_ << "[" << done_ << "/" << n_ << "] variant '"
+                    << v.name << "': exit " << v.exit_status << ", "
+                    << v.wall_clock << " s\n"
                     << std::flush;
       }
 
-      Study               &st_;
-      const std::string   &exe_, &out_dir_;
-      const bool           quiet_, reuse_;
-      const std::size_t    n_;
-      std::vector<Process> running_;
-      std::size_t          next_ = 0, done_ = 0;
+      Study                   &st_;
+      const std::string       &exe_, &out_dir_;
+      const bool               quiet_, reuse_;
+      const std::string        prefix_; ///< of the progress lines
+      std::vector<std::size_t> mine_;   ///< the runs of this rank
+      std::size_t              n_ = 0;
+      std::vector<Process>     running_;
+      std::size_t              next_ = 0, done_ = 0;
     };
   } // namespace
 
   void
   run_variants(Study             &st,
+               const Ranks       &ranks,
                const std::string &exe,
                const std::string &out_dir,
                const bool         quiet,
                const bool         reuse)
   {
-    VariantRunner(st, exe, out_dir, quiet, reuse).run();
+    VariantRunner(st, ranks, exe, out_dir, quiet, reuse).run();
   }
 } // namespace rockfill::cases::study

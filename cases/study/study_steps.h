@@ -8,6 +8,7 @@
 #include <cases/input/scene_file.h>
 #include <cases/io/json.h>
 #include <cases/io/output_folder.h>
+#include <cases/stats/ensemble.h>
 #include <cases/study/study.h>
 
 #include <cmath>
@@ -32,6 +33,9 @@ namespace rockfill::cases::study
     std::string run_status; ///< its summary.json's status
     std::string reason;
     double      wall_clock = std::nan(""), run_total = std::nan("");
+    /// CPU time of the run (its summary.json timings_s/cpu: user + system
+    /// of all its threads), comparable when runs shared the cores
+    double                        run_cpu = std::nan("");
     std::map<std::string, double> errors; ///< measure -> value
     double error = std::nan("");          ///< the headline measure
     /// why its error against the reference is missing (empty: computed)
@@ -47,6 +51,9 @@ namespace rockfill::cases::study
     long                          seed      = -1;
     double                        gravity   = std::nan("");
     std::map<std::string, double> values; ///< the study's scalars, read back
+    /// its summary.json's `stages` (oedometer scenes): each stage end's
+    /// numbers (target_stress_Pa, axial_strain, void_ratio, ...)
+    std::vector<std::map<std::string, double>> stage_ends;
 
     static constexpr std::size_t npos = static_cast<std::size_t>(-1);
   };
@@ -68,11 +75,15 @@ namespace rockfill::cases::study
     CurveMetricSpec curve;
     std::vector<std::string> scalars;
     std::string              value_key, analytic_key;
-    unsigned                 jobs  = 1;
-    bool                     plots = false;
-    std::vector<Assignment>  common;
-    std::vector<Variant>     variants; ///< the runs
-    std::size_t              ref_index = 0;
+    unsigned                 jobs = 1;
+    /// threads of each run (--threads N); 0: one when runs share the
+    /// machine (jobs or ranks > 1), else the run's default
+    unsigned                threads = 0;
+    int                     ranks = 1; ///< MPI ranks the runs were spread over
+    bool                    plots = false;
+    std::vector<Assignment> common;
+    std::vector<Variant>    variants; ///< the runs
+    std::size_t             ref_index = 0;
     // replicates: 1 = one run per variant (no ensemble statistics)
     unsigned           replicates     = 1;
     std::string        replicate_mode = "specimens"; ///< or "trajectories"
@@ -138,6 +149,24 @@ namespace rockfill::cases::study
   Json
   ensemble_json(const Study &st);
 
+  /// The statistics of a metric (a scalar, "error", "wall_clock_s",
+  /// "cpu_time_s") over the replicates of variant g.
+  EnsembleSummary
+  metric_summary(const Study &st, std::size_t g, const std::string &metric);
+
+  /// curves.csv and curves.png: the mean stage-end curve of each variant
+  /// (stress, strain, void ratio, K0, broken bonds against the stage)
+  /// with its 95 % interval; nothing if the runs have no stage ends.
+  void
+  write_ensemble_curves(OutputFolder &folder, const Study &st);
+
+  /// ensemble_plot.csv and error_vs_time.png: each variant's mean error
+  /// against its mean run time (wall-clock if timed, else CPU time) with
+  /// 95 % error bars; false (nothing drawn) if no variant has an error
+  /// above 0.
+  bool
+  write_ensemble_error_plot(OutputFolder &folder, const Study &st, bool timed);
+
   /// study.csv of an ensemble: one row per variant, the same figures.
   void
   write_ensemble_csv(OutputFolder &folder, const Study &st);
@@ -146,17 +175,76 @@ namespace rockfill::cases::study
   void
   print_ensemble(const Study &st);
 
+  // ---- study_ranks.cc -----------------------------------------------------
+
+  /// The processes a study is spread over: rank `rank` of `size` runs
+  /// the runs k with k mod size = rank; rank 0 writes the study's files.
+  struct Ranks
+  {
+    int rank = 0, size = 1;
+    bool
+    root() const
+    {
+      return rank == 0;
+    }
+    bool
+    mine(const std::size_t run) const
+    {
+      return run % static_cast<std::size_t>(size) ==
+             static_cast<std::size_t>(rank);
+    }
+  };
+
+  /// Starts MPI if an MPI launcher started the study (`mpirun -np K
+  /// rockfill study …`) and finalises it when it goes; one rank (0 of 1)
+  /// without a launcher.
+  class StudyRanks
+  {
+  public:
+    StudyRanks();
+    ~StudyRanks();
+    StudyRanks(const StudyRanks &) = delete;
+    StudyRanks &
+    operator=(const StudyRanks &) = delete;
+    const Ranks &
+    ranks() const
+    {
+      return ranks_;
+    }
+
+  private:
+    Ranks ranks_;
+    bool  started_ = false;
+  };
+
+  /// On more than one rank: names the error and stops every rank
+  /// (MPI_Abort, exit status 1); on one rank it returns.
+  void
+  abort_all_ranks(const Ranks &ranks, const std::string &what);
+
+  /// Rank 0's `value` on every rank (itself on one rank).
+  int
+  broadcast_from_root(const Ranks &ranks, int value);
+
+  /// After every rank ran its runs: each run's exit status, process
+  /// wall-clock and whether it started or was reused, and any stop signal,
+  /// on every rank.
+  void
+  share_run_outcomes(Study &st, const Ranks &ranks);
+
   // ---- study_runner.cc ----------------------------------------------------
 
-  /// Runs every variant as its own `rockfill run` process into
-  /// out_dir/variants/<folder>, st.jobs at once (logs and commands in
-  /// out_dir/logs); `reuse`: a variant that the same command finished is
-  /// read back instead. Sets each variant's exit status and wall-clock.
+  /// Runs every variant of this rank (all of them on one rank) as its own
+  /// `rockfill run` process into out_dir/variants/<folder>, st.jobs at
+  /// once (logs and commands in out_dir/logs), each on st.threads threads
+  /// (0: the run's default); `reuse`: a variant that the same command finished
+  /// is read back instead. Sets each variant's exit status and wall-clock.
   /// SIGINT/SIGTERM: forwarded to the running variants, which are waited
   /// for; no further one starts; st.stop_signal is set. Any exception:
   /// the running variants are stopped and waited for before it leaves.
   void
   run_variants(Study             &st,
+               const Ranks       &ranks,
                const std::string &exe,
                const std::string &out_dir,
                bool               quiet,

@@ -3,6 +3,7 @@
 // forced unstable scene in summary.json.
 #include <tests/cases/cli_helpers.h>
 #include <tests/cases/column_scene.h>
+#include <tests/cases/study/study_helpers.h>
 
 #include <cases/study/study.h>
 #include <cases/study/study_steps.h>
@@ -555,37 +556,6 @@ TEST_CASE("study: SIGTERM is forwarded to the running variants, which are "
   boost::property_tree::read_json(dir / "out/variants/sf_0.2/summary.json", j);
   CHECK(j.get<std::string>("status") == "interrupted");
 }
-
-namespace
-{
-  /// cases/crushing.prm in dir, and a study of two platen speeds on it.
-  void
-  write_crushing_study(const TempDir &dir, const std::string &study_lines)
-  {
-    dir.write("crushing.prm",
-              slurp(std::string(ROCKFILL_SOURCE_DIR) + "/cases/crushing.prm"));
-    dir.write("ens.prm",
-              "subsection study\n"
-              "  set base scene = crushing.prm\n"
-              "  set reference  = slow\n" +
-                study_lines +
-                "end\n"
-                "subsection variant slow\n"
-                "  set crushing/platen speed = 0.0125\n"
-                "end\n"
-                "subsection variant fast\n"
-                "  set crushing/platen speed = 0.05\n"
-                "end\n");
-  }
-
-  double
-  json_double(const std::string &file, const std::string &path)
-  {
-    boost::property_tree::ptree j;
-    boost::property_tree::read_json(file, j);
-    return j.get<double>(path);
-  }
-} // namespace
 
 TEST_CASE("study replicates: paired seeds, statistics from the runs' own "
           "values, a replicate reproduced by its seed",
