@@ -16,6 +16,7 @@
 add_library(rockfill_cases_core STATIC
   input/dem_parameters.cc
   input/parameter_binding.cc
+  input/grain_material.cc
   input/grain_parameters.cc
   input/scene_file.cc
   io/csv.cc

@@ -1,6 +1,7 @@
 // Loading a scene: its file, its type, its parameters.
 #include <cases/app/loaded_scene.h>
 
+#include <cases/input/grain_material.h>
 #include <cases/input/input_error.h>
 #include <cases/scenes/registry.h>
 
@@ -23,12 +24,17 @@ namespace rockfill::cases
     // the type first: the order of evaluation of arguments is unspecified
     const std::string t =
       assigned_value(a, "scene/type", scene_types().front());
-    load(t, std::move(a));
+    load(t,
+         std::move(a),
+         std::filesystem::path(scene_file).parent_path().string());
   }
 
   void
-  LoadedScene::load(const std::string &scene_type, std::vector<Assignment> a)
+  LoadedScene::load(const std::string      &scene_type,
+                    std::vector<Assignment> a,
+                    const std::string      &directory)
   {
+    expand_grain_material(a, directory);
     type  = scene_type;
     scene = create_scene(type);
     common.declare(prm);

@@ -28,8 +28,12 @@ namespace rockfill::cases
     void
     load(const std::string &scene_file, const std::vector<std::string> &sets);
 
-    /// The same from assignments saved in a checkpoint.
+    /// The same from assignments (a checkpoint's, a study variant's); a
+    /// grains/material file among them is read relative to `directory`
+    /// (the scene file's folder) unless they hold its properties already.
     void
-    load(const std::string &type, std::vector<Assignment> assignments);
+    load(const std::string      &type,
+         std::vector<Assignment> assignments,
+         const std::string      &directory = "");
   };
 } // namespace rockfill::cases

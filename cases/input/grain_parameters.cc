@@ -47,6 +47,23 @@ namespace rockfill::cases
                      p.builder.clump_tolerance,
                      "Tolerance on the clump size (m), reported per run",
                      Patterns::Double(0.0, 10.0));
+      bind_parameter(prm,
+                     "clump size ratio",
+                     p.clump_size_ratio,
+                     "> 0: clump size = this ratio x the grain's diameter "
+                     "(grains of all sizes alike, as a material file sets "
+                     "it; replaces clump size and, in the crushing scenes, "
+                     "crushing/clump size mode); 0: clump size (m)",
+                     Patterns::Double(0.0, 1.0));
+      bind_parameter(prm,
+                     "material file",
+                     p.material_file,
+                     "A grain material file (written by the crushing "
+                     "calibration, relative to the scene file's folder): "
+                     "its member and clump sizes, bond stiffness and bond "
+                     "strengths replace these parameters, which the scene "
+                     "may then not set itself; empty: none",
+                     Patterns::Anything());
       bind_parameter(
         prm,
         "clump size measure",
@@ -154,6 +171,19 @@ namespace rockfill::cases
       errors.add("grains/strength spread (coefficient of variation) must be "
                  "> 0 with strength distribution = normal");
     errors.throw_if_any();
+  }
+
+  dem::GrainParameters
+  GrainSceneParameters::builder_for(const double diameter) const
+  {
+    dem::GrainParameters gp = builder;
+    if (clump_size_ratio > 0.0)
+      {
+        gp.clump_size = clump_size_ratio * diameter;
+        gp.clump_tolerance =
+          gp.clump_size * builder.clump_tolerance / builder.clump_size;
+      }
+    return gp;
   }
 
   dem::BondProperties

@@ -36,6 +36,12 @@ namespace rockfill::cases
     std::string          distribution      = "constant";
     double               spread            = 0.0;
     std::string          size_measure      = "equivalent diameter";
+    /// > 0: clump size = ratio x the grain's diameter (builder_for); 0:
+    /// builder.clump_size (m) for every grain
+    double clump_size_ratio = 0.0;
+    /// a grain material file (grain_material.h), expanded into the
+    /// scene's assignments when the scene is loaded; recorded only
+    std::string material_file;
 
     /// Declares and binds subsection `grains` (the struct must outlive
     /// prm).
@@ -46,6 +52,12 @@ namespace rockfill::cases
     /// crushable) sets `enabled` first.
     void
     check(bool always_enabled = false);
+
+    /// The builder of a grain of diameter d: with a clump size ratio, the
+    /// clump size ratio x d and the tolerance in the same proportion to
+    /// it as builder.clump_tolerance to builder.clump_size.
+    dem::GrainParameters
+    builder_for(double diameter) const;
 
     /// Bond properties for a bond of radius R (stiffness per area).
     dem::BondProperties

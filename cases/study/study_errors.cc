@@ -46,8 +46,16 @@ namespace rockfill::cases::study
         {
           const auto        to   = std::min(key.find('/', from), key.size());
           const std::string part = key.substr(from, to - from);
-          node = node->is_object() && node->contains(part) ? &(*node)[part] :
-                                                             nullptr;
+          // a number indexes an array (results/statistics/classes/0/...)
+          const bool index =
+            !part.empty() &&
+            part.find_first_not_of("0123456789") == std::string::npos;
+          if (node->is_array() && index && part.size() < 9 &&
+              std::stoul(part) < node->size())
+            node = &(*node)[std::stoul(part)];
+          else
+            node = node->is_object() && node->contains(part) ? &(*node)[part] :
+                                                               nullptr;
           from = to + 1;
         }
       if (node && node->is_number())

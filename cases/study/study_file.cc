@@ -527,7 +527,9 @@ namespace rockfill::cases::study
       // (std::move(a) could empty a before assigned_value reads it)
       const std::string type =
         assigned_value(a, "scene/type", scene_types().front());
-      s.load(type, std::move(a));
+      s.load(type,
+             std::move(a),
+             fs::path(st.base_scene).parent_path().string());
       s.scene->parse_parameters(s.prm);
       check_replicate_mode(st, s.prm, v);
       SceneInfo info;

@@ -220,8 +220,8 @@ namespace rockfill::cases
           {
             const std::uint64_t grain_seed = rng();
             const double        angle      = turn(rng);
-            const auto          g =
-              dem::build_grain(pack.radii[i], p_.grains.builder, grain_seed);
+            const auto builder = p_.grains.builder_for(2.0 * pack.radii[i]);
+            const auto g = dem::build_grain(pack.radii[i], builder, grain_seed);
             const double bond_radius = p_.grains.radius_multiplier *
                                        p_.grains.builder.member_ratio *
                                        pack.radii[i];
@@ -234,7 +234,7 @@ namespace rockfill::cases
                              p_.grains.bond_properties(bond_radius),
                              i,
                              sampler));
-            clumps_outside_ += g.n_clumps_outside(p_.grains.builder);
+            clumps_outside_ += g.n_clumps_outside(builder);
             body_grain.resize(sim_.particles.n_bodies(), i);
             for (const double r : g.radii)
               solid_area_ += M_PI * r * r;

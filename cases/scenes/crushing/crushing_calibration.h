@@ -18,6 +18,7 @@ namespace rockfill::cases
     bool     enabled = false, calibrate_modulus = true;
     double   target_sigma0 = 5.33e6, target_m = 2.43;
     unsigned max_iterations   = 8;
+    unsigned campaigns        = 1; ///< independent campaigns per iteration
     double   tolerance_sigma0 = 0.02, tolerance_m = 0.05;
 
     /// Declares and binds the subsection (the struct must outlive prm).
@@ -33,20 +34,26 @@ namespace rockfill::cases
    * modulus`, the Weibull modulus of the bond strengths takes a secant
    * step on ln m. Disabled, it records the one campaign's fit.
    */
+  /// The mean sigma0 and m of campaigns' fits (the calibration's target
+  /// is a campaign's expected fit).
+  WeibullFit
+  mean_fit(const std::vector<WeibullFit> &fits);
+
   class BondStrengthCalibration
   {
   public:
     explicit BondStrengthCalibration(const CalibrationParameters &parameters);
 
-    /// Records the fit of campaign `iteration` (run with `grains`, in
-    /// `seconds`); true when no further campaign is to run, after setting
+    /// Records the fits of the campaigns of `iteration` (run with
+    /// `grains`, in `seconds`) and compares their mean with the targets;
+    /// true when no further iteration is to run, after setting
     /// results/calibration (and a warning if the tolerances were not met).
     bool
-    finished(unsigned                    iteration,
-             const WeibullFit           &fit,
-             const GrainSceneParameters &grains,
-             double                      seconds,
-             RunContext                 &ctx);
+    finished(unsigned                       iteration,
+             const std::vector<WeibullFit> &fits,
+             const GrainSceneParameters    &grains,
+             double                         seconds,
+             RunContext                    &ctx);
 
     /// The bond strengths of the next campaign.
     void
@@ -56,9 +63,23 @@ namespace rockfill::cases
     void
     write(RunContext &ctx) const;
 
+    /// material.prm: the calibrated grain material (grain_material.h),
+    /// `grains` with the clump size ratio the campaign used; nothing if
+    /// the calibration did not run. The file's comments say what it was
+    /// calibrated on and whether the tolerances were met.
+    void
+    write_material(RunContext                 &ctx,
+                   const GrainSceneParameters &grains,
+                   unsigned                    n_tests) const;
+
   private:
+    static std::vector<std::string>
+    table_columns(const CalibrationParameters &p);
+
     const CalibrationParameters &p_;
     CsvTable                     table_;
     double                       prev_spread_ = -1.0, prev_m_ = -1.0;
+    WeibullFit                   last_fit_;
+    bool                         converged_ = false;
   };
 } // namespace rockfill::cases

@@ -95,6 +95,18 @@ namespace rockfill::cases
     }
   } // namespace
 
+  std::uint64_t
+  campaign_seed(const std::uint64_t scene_seed, const unsigned k)
+  {
+    if (k == 0)
+      return scene_seed;
+    // splitmix64 of the scene seed and k (Steele, Lea & Flood 2014)
+    std::uint64_t z = scene_seed + 0x9e3779b97f4a7c15ULL * (k + 0x51ULL);
+    z               = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z               = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return (z ^ (z >> 31)) % 2147483647ULL;
+  }
+
   void
   CampaignParameters::declare(ParameterHandler &prm)
   {
@@ -143,6 +155,12 @@ namespace rockfill::cases
     classes_  = parse_size_classes(campaign_.size_classes, errors);
     if (classes_.empty())
       errors.add("campaign/size classes: no class given");
+    if (calibration_.enabled && setup_.grains.clump_size_ratio == 0.0 &&
+        setup_.clump_size_mode != "relative")
+      errors.add("calibration/enabled = true needs clumps relative to the "
+                 "grain (crushing/clump size mode = relative or grains/clump "
+                 "size ratio > 0): a grain material's clumps scale with its "
+                 "grains");
     if (calibration_.enabled && calibration_.calibrate_modulus &&
         setup_.grains.distribution != "weibull")
       errors.add("calibration/calibrate modulus = true needs grains/strength "
@@ -157,10 +175,11 @@ namespace rockfill::cases
   }
 
   std::vector<CrushingCampaignScene::Test>
-  CrushingCampaignScene::run_tests(const bool keep_curves) const
+  CrushingCampaignScene::run_tests(const bool          keep_curves,
+                                   const std::uint64_t seed) const
   {
     std::vector<Test> tests =
-      draw_campaign_tests(classes_, campaign_.tests_per_class, info_.seed);
+      draw_campaign_tests(classes_, campaign_.tests_per_class, seed);
     run_campaign_tests(setup_, campaign_.threads, keep_curves, tests);
     return tests;
   }
@@ -170,16 +189,41 @@ namespace rockfill::cases
     RunContext              &ctx,
     BondStrengthCalibration &calibration)
   {
+    // calibration/campaigns independent campaigns per iteration: the
+    // scene seed's, then seeds derived from it; the calibration matches
+    // the mean of their fits (a campaign's fit, not a pooled one of more
+    // tests: the regression's estimate depends on the sample size)
+    const unsigned n_campaigns =
+      calibration_.enabled ? calibration_.campaigns : 1;
     for (unsigned it = 0;; ++it)
       {
-        const auto        ti    = Clock::now();
-        std::vector<Test> tests = run_tests(true);
-        const WeibullFit  fit   = pooled_fit(tests, plotting_);
+        const auto              ti = Clock::now();
+        std::vector<Test>       first;
+        std::vector<WeibullFit> fits;
+        for (unsigned k = 0; k < n_campaigns; ++k)
+          {
+            std::vector<Test> tests =
+              run_tests(k == 0, campaign_seed(info_.seed, k));
+            fits.push_back(pooled_fit(tests, plotting_));
+            if (k == 0)
+              first = std::move(tests);
+          }
         if (calibration.finished(
-              it, fit, setup_.grains, seconds_since(ti), ctx))
-          return tests;
-        calibration.adjust(fit, setup_.grains);
+              it, fits, setup_.grains, seconds_since(ti), ctx))
+          return first;
+        calibration.adjust(mean_fit(fits), setup_.grains);
       }
+  }
+
+  GrainSceneParameters
+  CrushingCampaignScene::calibrated_material() const
+  {
+    GrainSceneParameters g = setup_.grains;
+    // the clumps as the tests built them (crushing_test.cc): a ratio of
+    // the grain's diameter
+    if (g.clump_size_ratio == 0.0 && setup_.clump_size_mode == "relative")
+      g.clump_size_ratio = setup_.clump_size_ratio;
+    return g;
   }
 
   void
@@ -194,6 +238,7 @@ namespace rockfill::cases
     if (ctx.info.mpi_worker)
       return; // rank 0 writes
     calibration.write(ctx);
+    calibration.write_material(ctx, calibrated_material(), tests.size());
 
     const double             cpu_seconds = write_test_tables(ctx, tests);
     const CampaignStatistics stats =

@@ -38,6 +38,11 @@ namespace rockfill::cases
    * the test's index, so the campaign is the same whatever the number of
    * threads or ranks.
    */
+  /// The seed of campaign k (0-based) of a calibration: the scene seed
+  /// for k = 0, then seeds derived from it (0 <= seed < 2^31 - 1).
+  std::uint64_t
+  campaign_seed(std::uint64_t scene_seed, unsigned k);
+
   class CrushingCampaignScene : public Scene
   {
   public:
@@ -57,12 +62,17 @@ namespace rockfill::cases
     /// Runs all tests with the current setup (threads and MPI ranks);
     /// every rank ends with every result.
     std::vector<Test>
-    run_tests(bool keep_curves) const;
+    run_tests(bool keep_curves, std::uint64_t seed) const;
     /// Runs campaigns until the calibration is finished (one campaign
     /// without calibration); the tests of the last one.
     std::vector<Test>
     run_calibrated_campaigns(RunContext              &ctx,
                              BondStrengthCalibration &calibration);
+
+    /// The grains of the last campaign as a grain material: its clump
+    /// size as a ratio of the grain's diameter.
+    GrainSceneParameters
+    calibrated_material() const;
 
     CrushingSetup          setup_;
     CampaignParameters     campaign_;

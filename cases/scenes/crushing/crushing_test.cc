@@ -134,8 +134,9 @@ namespace rockfill::cases
         s.orientation == "random" ?
           std::uniform_real_distribution<double>(0.0, 2 * M_PI)(rng) :
           M_PI / 3.0 * std::uniform_int_distribution<int>(0, 5)(rng);
-      dem::GrainParameters gp = s.grains.builder;
-      if (s.clump_size_mode == "relative")
+      // a clump size ratio of subsection grains (a material's) first
+      dem::GrainParameters gp = s.grains.builder_for(d);
+      if (s.grains.clump_size_ratio == 0.0 && s.clump_size_mode == "relative")
         {
           // the same relative tolerance as the absolute setting
           gp.clump_size      = s.clump_size_ratio * d;

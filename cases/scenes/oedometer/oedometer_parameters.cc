@@ -214,6 +214,36 @@ namespace rockfill::cases
     loading.declare(prm);
   }
 
+  namespace
+  {
+    /// A grain material is calibrated at one bond stiffness: the one the
+    /// scene's humidity gives (the oedometer's bonds take the humidity's).
+    void
+    check_material_humidity(const GrainSceneParameters &grains,
+                            const HumidityParameters   &humidity,
+                            ErrorList                  &errors)
+    {
+      if (grains.material_file.empty() || !(humidity.bond_stiffness > 0.0))
+        return;
+      const double k    = humidity.bond_stiffness;
+      const bool   same = grains.stiffness_unit == "per bond" &&
+                        std::abs(grains.normal_stiffness / k - 1.0) <= 1e-9 &&
+                        std::abs(grains.shear_stiffness / k - 1.0) <= 1e-9;
+      if (!same)
+        {
+          std::ostringstream m;
+          m << "grains/material file = " << grains.material_file
+            << " was calibrated at bond stiffness " << grains.normal_stiffness
+            << " N/m (" << grains.stiffness_unit << "); humidity/relative "
+            << "humidity = " << humidity.relative_humidity_percent << " gives "
+            << k
+            << " N/m per bond: use the material calibrated at this "
+               "humidity";
+          errors.add(m.str());
+        }
+    }
+  } // namespace
+
   void
   OedometerParameters::parse(ErrorList &errors)
   {
@@ -227,6 +257,7 @@ namespace rockfill::cases
         errors.add("loading/stresses: " + std::to_string(s) +
                    " Pa is not positive");
     humidity.derive(errors);
+    check_material_humidity(grains, humidity, errors);
     specimen.prep.both_platens   = loading.both_platens;
     specimen.prep.servo_gain     = loading.gain;
     specimen.prep.servo_response = loading.servo_response;

@@ -614,9 +614,9 @@ namespace rockfill::cases
       for (unsigned b = 0; b < n_exo; ++b)
         {
           const double R = exo.particles.radius[exo.particles.member_begin[b]];
-          g.grain[b]     = dem::build_grain(R, gparams.builder, rng());
-          g.angle[b]     = turn(rng);
-          g.centre[b]    = exo.particles.x[b];
+          g.grain[b] = dem::build_grain(R, gparams.builder_for(2.0 * R), rng());
+          g.angle[b] = turn(rng);
+          g.centre[b] = exo.particles.x[b];
         }
       if (p.drop_grains)
         drop_grains(exo, g);

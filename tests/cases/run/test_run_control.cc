@@ -99,7 +99,7 @@ namespace
   }
 } // namespace
 
-TEST_CASE("run control: another scene's results need --force; the same "
+TEST_CASE("run control: another scene's results need --force, the same "
           "scene's are replaced",
           "[cli][run-control]")
 {
@@ -196,7 +196,7 @@ TEST_CASE("run control: after SIGKILL every file that looks complete is "
     }
 }
 
-TEST_CASE("determinism: the same scene and seed give the same curves; the "
+TEST_CASE("determinism: the same scene and seed give the same curves, the "
           "seed is in summary.json",
           "[cli][run-control][determinism]")
 {

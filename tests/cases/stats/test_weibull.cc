@@ -250,7 +250,7 @@ TEST_CASE("20 000 values: the asymptotic KS law, against the reference",
   CHECK(r.ks_critical[2] == Approx(0.009595013163).epsilon(1e-8));
 }
 
-TEST_CASE("weibull command: the KS method in the outputs; 20 000 values",
+TEST_CASE("weibull command: the KS method in the outputs, 20 000 values",
           "[weibull][cli]")
 {
   rockfill::testing::TempDir dir;

@@ -58,7 +58,7 @@ namespace
 } // namespace
 
 TEST_CASE("study over 2 MPI ranks: each rank its share of the runs, the "
-          "same study.json as on one rank; CPU time per run",
+          "same study.json as on one rank, CPU time per run",
           "[study][ensemble][mpi]")
 {
   TempDir dir;

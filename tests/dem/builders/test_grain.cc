@@ -97,7 +97,7 @@ TEST_CASE("grain builder: members, clumps and bonds of the paper's grain",
     }
 }
 
-TEST_CASE("grain builder: same seed, same grain; other seed, other grain",
+TEST_CASE("grain builder: same seed, same grain, other seed, other grain",
           "[grain]")
 {
   GrainParameters p;

@@ -60,7 +60,7 @@ TEST_CASE("cell-grid neighbour list equals the brute-force pair set",
       CHECK(nl.partner[k - 1] < nl.partner[k]);
 }
 
-TEST_CASE("shear history survives a rebuild; the rebuild is due at skin/2",
+TEST_CASE("shear history survives a rebuild, the rebuild is due at skin/2",
           "[neighbors]")
 {
   Particles<2> p;

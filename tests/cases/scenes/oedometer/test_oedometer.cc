@@ -299,7 +299,7 @@ TEST_CASE("oedometer generation: the frictionless preparation comes to "
 }
 
 TEST_CASE("oedometer: a servo stage on unbonded disks reaches each target "
-          "stress; with frictionless side walls the bottom platen carries "
+          "stress, with frictionless side walls the bottom platen carries "
           "the top load plus the weight",
           "[oedometer]")
 {
