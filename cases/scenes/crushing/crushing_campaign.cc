@@ -191,8 +191,8 @@ namespace rockfill::cases
   {
     // calibration/campaigns independent campaigns per iteration: the
     // scene seed's, then seeds derived from it; the calibration matches
-    // the mean of their fits (a campaign's fit, not a pooled one of more
-    // tests: the regression's estimate depends on the sample size)
+    // the mean of their fits (the paper's figures are one campaign's fit:
+    // the mean estimates its expectation, not one seed's sample)
     const unsigned n_campaigns =
       calibration_.enabled ? calibration_.campaigns : 1;
     for (unsigned it = 0;; ++it)
