@@ -5,7 +5,7 @@ list(FILTER CASES_TEST_SOURCES EXCLUDE REGEX "stop_trigger_driver\\.cc$")
 # rockfill with the tests' stop points injected (tests/cases/run/)
 add_executable(rockfill_stop_trigger run/stop_trigger_driver.cc)
 target_link_libraries(rockfill_stop_trigger PRIVATE rockfill_cases)
-add_executable(cases_tests ${CASES_TEST_SOURCES})
+add_executable(cases_tests ${CMAKE_SOURCE_DIR}/tests/test_names.cc ${CASES_TEST_SOURCES})
 target_link_libraries(cases_tests PRIVATE rockfill_cases rockfill_catch_main)
 target_compile_definitions(cases_tests PRIVATE
   ROCKFILL_EXECUTABLE="$<TARGET_FILE:rockfill>"

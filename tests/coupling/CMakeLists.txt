@@ -5,7 +5,7 @@
 # have their own Catch2 main (coupling_test_main.cc).
 file(GLOB COUPLING_TEST_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cc)
-add_executable(coupling_tests coupling_test_main.cc ${COUPLING_TEST_SOURCES})
+add_executable(coupling_tests ${CMAKE_SOURCE_DIR}/tests/test_names.cc coupling_test_main.cc ${COUPLING_TEST_SOURCES})
 target_link_libraries(coupling_tests PRIVATE rockfill_coupling Catch2::Catch2)
 
 # Every visible TEST_CASE becomes one serial ctest test; hidden cases

@@ -2,7 +2,7 @@
 # factorisation reuse, and one MPI test on two ranks. fem tests need MPI and
 # PETSc initialised, so they have their own Catch2 main (fem_test_main.cc).
 file(GLOB FEM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cc)
-add_executable(fem_tests fem_test_main.cc ${FEM_TEST_SOURCES})
+add_executable(fem_tests ${CMAKE_SOURCE_DIR}/tests/test_names.cc fem_test_main.cc ${FEM_TEST_SOURCES})
 target_link_libraries(fem_tests PRIVATE rockfill_fem Catch2::Catch2)
 
 # Every visible TEST_CASE becomes one serial ctest test. Hidden cases ([.mpi],
