@@ -25,6 +25,7 @@ add_library(rockfill_cases_core STATIC
   io/plot.cc
   io/progress.cc
   run/checkpointing.cc
+  run/mpi_session.cc
   run/output_checks.cc
   run/servo_hold.cc
   stats/ensemble.cc

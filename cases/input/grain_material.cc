@@ -3,10 +3,9 @@
 #include <cases/input/grain_material.h>
 
 #include <cases/input/input_error.h>
+#include <cases/input/parameter_binding.h>
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <set>
 
@@ -168,23 +167,6 @@ namespace rockfill::cases
     a.insert(a.end(), material.begin(), material.end());
   }
 
-  namespace
-  {
-    /// the shortest text of x that reads back as x (%.10g to %.17g)
-    std::string
-    round_trip_text(const double x)
-    {
-      char text[40];
-      for (int digits = 10; digits <= 17; ++digits)
-        {
-          std::snprintf(text, sizeof text, "%.*g", digits, x);
-          if (std::strtod(text, nullptr) == x)
-            break;
-        }
-      return text;
-    }
-  } // namespace
-
   void
   write_grain_material(std::ostream               &out,
                        const GrainSceneParameters &g,
@@ -194,17 +176,17 @@ namespace rockfill::cases
       out << "  set " << key << " = " << value << "\n";
     };
     out << header << "subsection grains\n";
-    set("member radius ratio", round_trip_text(g.builder.member_ratio));
-    set("clump size ratio", round_trip_text(g.clump_size_ratio));
+    set("member radius ratio", default_text(g.builder.member_ratio));
+    set("clump size ratio", default_text(g.clump_size_ratio));
     set("clump size measure", g.size_measure);
-    set("bond radius multiplier", round_trip_text(g.radius_multiplier));
+    set("bond radius multiplier", default_text(g.radius_multiplier));
     set("bond stiffness unit", g.stiffness_unit);
-    set("bond normal stiffness", round_trip_text(g.normal_stiffness));
-    set("bond shear stiffness", round_trip_text(g.shear_stiffness));
-    set("bond tensile strength", round_trip_text(g.tensile_strength));
-    set("bond shear strength", round_trip_text(g.shear_strength));
+    set("bond normal stiffness", default_text(g.normal_stiffness));
+    set("bond shear stiffness", default_text(g.shear_stiffness));
+    set("bond tensile strength", default_text(g.tensile_strength));
+    set("bond shear strength", default_text(g.shear_strength));
     set("strength distribution", g.distribution);
-    set("strength spread", round_trip_text(g.spread));
+    set("strength spread", default_text(g.spread));
     out << "end\n";
   }
 } // namespace rockfill::cases

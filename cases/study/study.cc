@@ -242,11 +242,11 @@ namespace rockfill::cases
   int
   run_study(const StudyOptions &o)
   {
-    const study::StudyRanks mpi; // MPI under an MPI launcher
-    const study::Ranks     &ranks = mpi.ranks();
-    Study                   st    = prepared_study(o, ranks);
-    const bool              timed = st.jobs == 1 && ranks.size == 1;
-    const auto              out   = output_directory(o, st);
+    const auto         mpi   = MpiSession::start_if_launched();
+    const study::Ranks ranks = {mpi_place()};
+    Study              st    = prepared_study(o, ranks);
+    const bool         timed = st.jobs == 1 && ranks.size == 1;
+    const auto         out   = output_directory(o, st);
     check_variant_folders(st, out);
 
     // --- from here on, things are written --------------------------------

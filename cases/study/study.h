@@ -62,6 +62,12 @@ namespace rockfill::cases
     unsigned n_stages = 0;
   };
 
+  /// The branch of each of a sequence of stage targets: 0 from the first,
+  /// a new one wherever the targets change direction (loading ->
+  /// unloading -> reloading ...); an unchanged target keeps its branch.
+  std::vector<int>
+  target_branches(const std::vector<double> &targets);
+
   /// Stress-at-matched-strain part of CurveError (history tables).
   void
   curve_stress_error(const CsvData         &reference,

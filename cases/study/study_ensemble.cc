@@ -6,6 +6,7 @@
 #include <cases/study/study_steps.h>
 
 #include <cases/stats/ensemble.h>
+#include <cases/stats/seeds.h>
 
 #include <algorithm>
 #include <cctype>
@@ -19,14 +20,7 @@ namespace rockfill::cases::study
   long
   replicate_seed(const unsigned long study_seed, const unsigned k)
   {
-    // splitmix64 (Steele, Lea & Flood, OOPSLA 2014) of the study seed and
-    // the replicate: well-mixed seeds, none shared by two replicates
-    std::uint64_t z = static_cast<std::uint64_t>(study_seed) +
-                      0x9E3779B97F4A7C15ULL * (std::uint64_t(k) + 1);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-    z ^= z >> 31;
-    return static_cast<long>(z % 2147483647ULL);
+    return static_cast<long>(derived_seed(study_seed, k));
   }
 
   namespace

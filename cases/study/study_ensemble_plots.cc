@@ -50,6 +50,20 @@ namespace rockfill::cases::study
       return n;
     }
 
+    /// quantity `key` at stage end s of the group's runs, in replicate
+    /// order (NaN where a run has none)
+    std::vector<double>
+    stage_values(const Study       &st,
+                 const Group       &g,
+                 const std::size_t  s,
+                 const std::string &key)
+    {
+      std::vector<double> x;
+      for (const auto k : g.runs)
+        x.push_back(stage_value(st.variants[k], s, key));
+      return x;
+    }
+
     /// quantity `key` at stage end s over the group's runs
     EnsembleSummary
     stage_summary(const Study       &st,
@@ -57,10 +71,7 @@ namespace rockfill::cases::study
                   const std::size_t  s,
                   const std::string &key)
     {
-      std::vector<double> x;
-      for (const auto k : g.runs)
-        x.push_back(stage_value(st.variants[k], s, key));
-      return summarize(x);
+      return summarize(stage_values(st, g, s, key));
     }
 
     /// quantity `key` at stage end s: group g's paired difference from the
@@ -71,12 +82,9 @@ namespace rockfill::cases::study
                      const std::size_t  s,
                      const std::string &key)
     {
-      std::vector<double> x, r;
-      for (const auto k : g.runs)
-        x.push_back(stage_value(st.variants[k], s, key));
-      for (const auto k : st.groups[st.ref_group].runs)
-        r.push_back(stage_value(st.variants[k], s, key));
-      return paired_difference(x, r);
+      return paired_difference(
+        stage_values(st, g, s, key),
+        stage_values(st, st.groups[st.ref_group], s, key));
     }
 
     /// whether the runs have stage ends with a stress and a strain
@@ -90,38 +98,25 @@ namespace rockfill::cases::study
       return false;
     }
 
+    /// curves.csv's columns before the quantities: variant,
+    /// variant_index, branch, stage, target_stress_Pa, n
+    constexpr int leading_columns = 6;
+    constexpr int n_quantities    = std::size(curve_quantities);
+
     /// column number (1-based) of quantity q's field f (0 mean, 1 std,
     /// 2 low, 3 high) in curves.csv
     int
     curve_column(const int q, const int f)
     {
-      return 7 + 4 * q + f;
+      return leading_columns + 1 + 4 * q + f;
     }
 
     /// column number of quantity q's paired difference field f (0 mean,
-    /// 1 low, 2 high), after the five quantities' statistics
+    /// 1 low, 2 high), after every quantity's statistics
     int
     difference_column(const int q, const int f)
     {
-      return 7 + 4 * 5 + 3 * q + f;
-    }
-
-    /// The branch of each stage end: 0 while the targets rise, a new one
-    /// wherever they turn (loading, unloading, reloading, ...), as the
-    /// curve metric splits a history (study_metrics.cc).
-    std::vector<int>
-    branches(const std::vector<double> &targets)
-    {
-      std::vector<int> b(targets.size(), 0);
-      int              direction = 0;
-      for (std::size_t s = 1; s < targets.size(); ++s)
-        {
-          const double step = targets[s] - targets[s - 1];
-          const int    d    = step > 0 ? 1 : step < 0 ? -1 : direction;
-          b[s]      = b[s - 1] + (direction != 0 && d != direction ? 1 : 0);
-          direction = d;
-        }
-      return b;
+      return leading_columns + 1 + 4 * n_quantities + 3 * q + f;
     }
 
     /// the mean target stress of each stage end of a group
@@ -141,7 +136,7 @@ namespace rockfill::cases::study
       int n = 1;
       for (const auto &g : st.groups)
         {
-          const auto b = branches(targets_of(st, g));
+          const auto b = target_branches(targets_of(st, g));
           if (!b.empty())
             n = std::max(n, b.back() + 1);
         }
@@ -166,7 +161,7 @@ namespace rockfill::cases::study
           {
             const Group &group   = st.groups[g];
             const auto   targets = targets_of(st, group);
-            const auto   branch  = branches(targets);
+            const auto   branch  = target_branches(targets);
             auto         row     = [&](const std::size_t s, const int b) {
               const auto n = stage_summary(st, group, s, "axial_strain").n;
               o << csv_text(group.name) << "," << g << "," << b << "," << s
@@ -316,14 +311,37 @@ namespace rockfill::cases::study
       return timed ? "wall_clock_s" : "cpu_time_s";
     }
 
-    /// one row per variant of the mean time and error with their 95 %
-    /// intervals; whether a row has an error above 0 (log axes)
-    bool
-    write_ensemble_plot_csv(OutputFolder &folder,
-                            const Study  &st,
-                            const bool    timed)
+    /// each variant's run time (wall-clock if timed, else CPU time) and
+    /// error over its replicates
+    struct TimeAndErrorSummary
     {
-      bool any = false;
+      EnsembleSummary time, error;
+      /// drawn on log axes: an error above 0 and a run time
+      bool
+      drawable() const
+      {
+        return error.mean > 0 && std::isfinite(time.mean);
+      }
+    };
+
+    std::vector<TimeAndErrorSummary>
+    time_and_error_summaries(const Study &st, const bool timed)
+    {
+      std::vector<TimeAndErrorSummary> p;
+      for (std::size_t g = 0; g < st.groups.size(); ++g)
+        p.push_back({metric_summary(st, g, time_metric(timed)),
+                     metric_summary(st, g, "error")});
+      return p;
+    }
+
+    /// one row per variant of the mean time and error with their 95 %
+    /// intervals
+    void
+    write_ensemble_plot_csv(OutputFolder                           &folder,
+                            const Study                            &st,
+                            const bool                              timed,
+                            const std::vector<TimeAndErrorSummary> &p)
+    {
       folder.write("ensemble_plot.csv", [&](std::ostream &o) {
         o.precision(10);
         o << "variant," << time_metric(timed) << "_mean," << time_metric(timed)
@@ -331,16 +349,12 @@ namespace rockfill::cases::study
           << "_ci95_high,error_mean,error_ci95_low,error_ci95_high\n";
         for (std::size_t g = 0; g < st.groups.size(); ++g)
           {
-            const auto t = metric_summary(st, g, time_metric(timed));
-            const auto e = metric_summary(st, g, "error");
+            const auto &t = p[g].time, &e = p[g].error;
             o << csv_text(st.groups[g].name) << "," << t.mean << "," << t.ci_low
               << "," << t.ci_high << "," << e.mean << "," << e.ci_low << ","
               << e.ci_high << "\n";
-            any =
-              any || (g != st.ref_group && e.mean > 0 && std::isfinite(t.mean));
           }
       });
-      return any;
     }
   } // namespace
 
@@ -349,9 +363,14 @@ namespace rockfill::cases::study
                             const Study  &st,
                             const bool    timed)
   {
-    if (!write_ensemble_plot_csv(folder, st, timed))
+    const auto p = time_and_error_summaries(st, timed);
+    write_ensemble_plot_csv(folder, st, timed, p);
+    bool any = false;
+    for (std::size_t k = 0; k < p.size(); ++k)
+      any = any || (k != st.ref_group && p[k].drawable());
+    if (!any)
       return false;
-    const auto ref = metric_summary(st, st.ref_group, time_metric(timed));
+    const auto        &ref = p[st.ref_group].time;
     std::ostringstream g;
     g << "set grid\nset logscale xy\n"
       << "set key outside right top\nset title "
@@ -367,14 +386,11 @@ namespace rockfill::cases::study
         << ", graph 1 nohead dt 2 lc rgb 'gray40'\nset label "
         << gnuplot_string("reference " + st.reference + " (error 0)") << " at "
         << ref.mean << ", graph 0.95 right offset -0.5,0\n";
-    for (std::size_t k = 0; k < st.groups.size(); ++k)
-      {
-        const auto t = metric_summary(st, k, time_metric(timed));
-        const auto e = metric_summary(st, k, "error");
-        if (k != st.ref_group && e.mean > 0 && std::isfinite(t.mean))
-          g << "set label " << gnuplot_string(st.groups[k].name) << " at "
-            << t.mean << "," << e.mean << " offset 0.7,0.5 font ',9'\n";
-      }
+    for (std::size_t k = 0; k < p.size(); ++k)
+      if (k != st.ref_group && p[k].drawable())
+        g << "set label " << gnuplot_string(st.groups[k].name) << " at "
+          << p[k].time.mean << "," << p[k].error.mean
+          << " offset 0.7,0.5 font ',9'\n";
     // a lower bound at or below 0 cannot be drawn on log axes: drawn at
     // a thousandth of the mean (ensemble_plot.csv has the true bound)
     g << "plot 'ensemble_plot.csv' every ::1 using 2:($5 > 0 ? $5 : 1/0):($3 > "

@@ -7,6 +7,7 @@
 
 #include <cases/app/loaded_scene.h>
 #include <cases/input/input_error.h>
+#include <cases/input/parameter_binding.h>
 #include <cases/input/scene_file.h>
 #include <cases/scenes/registry.h>
 
@@ -575,10 +576,8 @@ namespace rockfill::cases::study
               if (st.replicate_mode != "trajectories")
                 continue;
               v.gravity = first.gravity * (1.0 + gravity_perturbation(k));
-              char text[64];
-              std::snprintf(text, sizeof text, "%.17g", v.gravity);
-              v.overrides.push_back(
-                parse_override(std::string("integration/gravity=") + text));
+              v.overrides.push_back(parse_override("integration/gravity=" +
+                                                   default_text(v.gravity)));
               v.overrides.back().origin = "replicate " + std::to_string(k + 1);
             }
         }

@@ -55,6 +55,28 @@ namespace rockfill::cases
   // ---------------------------------------------------------------------
   // metrics
   // ---------------------------------------------------------------------
+  std::vector<int>
+  target_branches(const std::vector<double> &targets)
+  {
+    std::vector<int> b(targets.size(), 0);
+    int              branch = 0, direction = 0;
+    double           last = std::nan("");
+    for (std::size_t k = 0; k < targets.size(); ++k)
+      {
+        const double t = targets[k];
+        if (std::isfinite(last) && t != last)
+          {
+            const int dir = t > last ? 1 : -1;
+            if (direction != 0 && dir != direction)
+              ++branch;
+            direction = dir;
+          }
+        b[k] = branch;
+        last = t;
+      }
+    return b;
+  }
+
   namespace
   {
     /// Branch index of every row: a new branch where the stage targets
@@ -67,26 +89,19 @@ namespace rockfill::cases
         return b;
       const auto cs = d.column(spec.stage_column),
                  ct = d.column(spec.target_column);
-      // the targets of the stages in order of appearance
+      // the targets of the stages in stage order
       std::map<long, double> target;
       for (const auto &r : d.rows)
         if (std::isfinite(r[cs]))
           target.emplace(std::lround(r[cs]), r[ct]);
-      std::map<long, int> branch_of;
-      int                 branch = 0, direction = 0;
-      double              last = std::nan("");
+      std::vector<double> targets;
       for (const auto &[stage, t] : target)
-        {
-          if (std::isfinite(last) && t != last)
-            {
-              const int dir = t > last ? 1 : -1;
-              if (direction != 0 && dir != direction)
-                ++branch;
-              direction = dir;
-            }
-          branch_of[stage] = branch;
-          last             = t;
-        }
+        targets.push_back(t);
+      const std::vector<int> stage_branch = target_branches(targets);
+      std::map<long, int>    branch_of;
+      std::size_t            i = 0;
+      for (const auto &[stage, t] : target)
+        branch_of[stage] = stage_branch[i++];
       for (std::size_t k = 0; k < d.rows.size(); ++k)
         if (std::isfinite(d.rows[k][cs]))
           b[k] = branch_of[std::lround(d.rows[k][cs])];

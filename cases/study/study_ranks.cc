@@ -6,51 +6,11 @@
 
 #include <mpi.h>
 
-#include <cstdlib>
 #include <iostream>
 #include <vector>
 
 namespace rockfill::cases::study
 {
-  namespace
-  {
-    /// Whether an MPI launcher started this process: OpenMPI (mpirun,
-    /// mpiexec), PMIx launchers, MPICH's Hydra and Slurm's PMI say so in
-    /// the environment.
-    bool
-    launched_by_mpi()
-    {
-      for (const char *name :
-           {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_SIZE", "PMI_RANK"})
-        if (std::getenv(name) != nullptr)
-          return true;
-      return false;
-    }
-  } // namespace
-
-  StudyRanks::StudyRanks()
-  {
-    if (!launched_by_mpi())
-      return;
-    int ready = 0;
-    MPI_Initialized(&ready);
-    if (!ready)
-      {
-        MPI_Init(nullptr, nullptr);
-        started_ = true;
-      }
-    MPI_Comm_rank(MPI_COMM_WORLD, &ranks_.rank);
-    MPI_Comm_size(MPI_COMM_WORLD, &ranks_.size);
-  }
-
-  StudyRanks::~StudyRanks()
-  {
-    int done = 0;
-    MPI_Finalized(&done);
-    if (started_ && !done)
-      MPI_Finalize();
-  }
-
   void
   abort_all_ranks(const Ranks &ranks, const std::string &what)
   {

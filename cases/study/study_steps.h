@@ -8,6 +8,7 @@
 #include <cases/input/scene_file.h>
 #include <cases/io/json.h>
 #include <cases/io/output_folder.h>
+#include <cases/run/mpi_session.h>
 #include <cases/stats/ensemble.h>
 #include <cases/study/study.h>
 
@@ -177,11 +178,12 @@ namespace rockfill::cases::study
 
   // ---- study_ranks.cc -----------------------------------------------------
 
-  /// The processes a study is spread over: rank `rank` of `size` runs
-  /// the runs k with k mod size = rank; rank 0 writes the study's files.
-  struct Ranks
+  /// The processes a study is spread over (mpi_place(): MPI started by
+  /// MpiSession::start_if_launched, else 0 of 1): rank `rank` of `size`
+  /// runs the runs k with k mod size = rank; rank 0 writes the study's
+  /// files.
+  struct Ranks : MpiPlace
   {
-    int rank = 0, size = 1;
     bool
     root() const
     {
@@ -193,28 +195,6 @@ namespace rockfill::cases::study
       return run % static_cast<std::size_t>(size) ==
              static_cast<std::size_t>(rank);
     }
-  };
-
-  /// Starts MPI if an MPI launcher started the study (`mpirun -np K
-  /// rockfill study …`) and finalises it when it goes; one rank (0 of 1)
-  /// without a launcher.
-  class StudyRanks
-  {
-  public:
-    StudyRanks();
-    ~StudyRanks();
-    StudyRanks(const StudyRanks &) = delete;
-    StudyRanks &
-    operator=(const StudyRanks &) = delete;
-    const Ranks &
-    ranks() const
-    {
-      return ranks_;
-    }
-
-  private:
-    Ranks ranks_;
-    bool  started_ = false;
   };
 
   /// On more than one rank: names the error and stops every rank

@@ -6,6 +6,7 @@
 #include <cases/input/input_error.h>
 #include <cases/scenes/crushing/crushing_campaign_outputs.h>
 #include <cases/scenes/crushing/crushing_campaign_plots.h>
+#include <cases/stats/seeds.h>
 
 #include <dem/io/text_input.h>
 
@@ -98,13 +99,9 @@ namespace rockfill::cases
   std::uint64_t
   campaign_seed(const std::uint64_t scene_seed, const unsigned k)
   {
-    if (k == 0)
-      return scene_seed;
-    // splitmix64 of the scene seed and k (Steele, Lea & Flood 2014)
-    std::uint64_t z = scene_seed + 0x9e3779b97f4a7c15ULL * (k + 0x51ULL);
-    z               = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z               = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return (z ^ (z >> 31)) % 2147483647ULL;
+    // the seeds the calibration has derived from the first (k + 0x50: apart
+    // from those a study derives from the same seed)
+    return k == 0 ? scene_seed : derived_seed(scene_seed, k + 0x50ULL);
   }
 
   void

@@ -40,35 +40,6 @@ namespace rockfill::cases
       return z ^ (z >> 31);
     }
 
-    int
-    mpi_env(const char *a, const char *b)
-    {
-      for (const char *name : {a, b})
-        if (const char *v = std::getenv(name))
-          return std::atoi(v);
-      return -1;
-    }
-
-    /// This process's rank and the number of ranks (0 and 1 without MPI).
-    struct MpiPlace
-    {
-      int rank = 0, size = 1;
-    };
-
-    MpiPlace
-    mpi_place()
-    {
-      MpiPlace place;
-      int      mpi_ready = 0;
-      MPI_Initialized(&mpi_ready);
-      if (mpi_ready)
-        {
-          MPI_Comm_rank(MPI_COMM_WORLD, &place.rank);
-          MPI_Comm_size(MPI_COMM_WORLD, &place.size);
-        }
-      return place;
-    }
-
     /// Runs tests[k] for every k of `mine` on `n_threads` workers; a test
     /// that throws is reported as failed.
     void
@@ -269,28 +240,4 @@ namespace rockfill::cases
       share_results(place.size, mine, tests);
   }
 
-  MpiSession::MpiSession()
-  {
-    int provided = 0;
-    MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
-  }
-
-  MpiSession::~MpiSession()
-  {
-    MPI_Finalize();
-  }
-
-  std::unique_ptr<MpiSession>
-  MpiSession::start_if_launched()
-  {
-    if (mpi_env("OMPI_COMM_WORLD_SIZE", "PMI_SIZE") > 1)
-      return std::make_unique<MpiSession>();
-    return nullptr;
-  }
-
-  int
-  mpi_ranks()
-  {
-    return mpi_place().size;
-  }
 } // namespace rockfill::cases

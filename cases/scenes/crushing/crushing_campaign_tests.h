@@ -3,6 +3,7 @@
 // ending with every result.
 #pragma once
 
+#include <cases/run/mpi_session.h>
 #include <cases/scenes/crushing/crushing_test.h>
 
 #include <cstdint>
@@ -55,23 +56,4 @@ namespace rockfill::cases
                      unsigned                   threads,
                      bool                       keep_curves,
                      std::vector<CampaignTest> &tests);
-
-  /// MPI while it lives (no PETSc).
-  class MpiSession
-  {
-  public:
-    MpiSession();
-    ~MpiSession();
-    MpiSession(const MpiSession &) = delete;
-    MpiSession &
-    operator=(const MpiSession &) = delete;
-
-    /// A session only when started with mpirun (several ranks).
-    static std::unique_ptr<MpiSession>
-    start_if_launched();
-  };
-
-  /// The number of MPI ranks (1 without MPI).
-  int
-  mpi_ranks();
 } // namespace rockfill::cases
